@@ -1,0 +1,46 @@
+"""Occupancy grid and virtual map built together from one belief (poses, covariances, landmarks)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .config import ExplorerConfig
+from .geometry import Grid
+from .occupancy import occupancy_logodds, probabilities, visibility
+from .virtual_map import covariance_traces, virtual_map_information
+
+
+@dataclass
+class MapContext:
+    """The fixed grid of an episode: geometry, cell centres and the inner-map mask."""
+
+    cfg: ExplorerConfig
+    grid: Grid
+    centres: np.ndarray
+    inner: np.ndarray
+
+    @classmethod
+    def for_config(cls, cfg: ExplorerConfig) -> MapContext:
+        grid = Grid.for_map(cfg.world.map_size, cfg.world.padding, cfg.map.resolution)
+        return cls(cfg, grid, grid.centres(), grid.inner_mask())
+
+    def occupancy(self, poses: np.ndarray, landmarks: np.ndarray) -> np.ndarray:
+        """Occupancy probabilities (flat) of the belief's mean map."""
+        vis = visibility(self.grid, self.cfg, poses, self.centres)
+        return probabilities(occupancy_logodds(self.grid, self.cfg, vis, landmarks))
+
+    def build(self, poses: np.ndarray, pose_cov: np.ndarray, landmarks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(occupancy probabilities, virtual-landmark covariance traces), both flat over the grid."""
+        vis = visibility(self.grid, self.cfg, poses, self.centres)
+        prob = probabilities(occupancy_logodds(self.grid, self.cfg, vis, landmarks))
+        info = virtual_map_information(self.cfg, self.grid.size, poses, pose_cov, vis, self.centres)
+        return prob, covariance_traces(info)
+
+    def utility(self, prob: np.ndarray, traces: np.ndarray, distance: float) -> float:
+        """Σ tr(Σ_vl) over all cells + w_d·distance, w_d decaying from w0 to w1 with the known-free share."""
+        r = self.cfg.reward
+        f_known = float((prob < r.occupancy_threshold).mean())
+        w_d = r.distance_weight0 - (r.distance_weight0 - r.distance_weight1) * f_known
+        return float(traces.sum()) + w_d * distance
