@@ -103,7 +103,9 @@ class BeliefPredictor:
         cov = np.linalg.inv(lam)
         drop = self.marg.active_cov - cov[:na, :na]
         old = self.marg.pose_cov - np.einsum("tia,ab,tjb->tij", self.gain, drop, self.gain)
-        new = np.stack([cov[na + 3 * j: na + 3 * j + 3, na + 3 * j: na + 3 * j + 3] for j in range(k)])
+        new = np.zeros((k, 3, 3))
+        for j in range(k):
+            new[j] = cov[na + 3 * j: na + 3 * j + 3, na + 3 * j: na + 3 * j + 3]
         return PredictedBelief(np.vstack([self.poses, est]), np.concatenate([old, new]),
                                np.asarray(lm_est).reshape(-1, 2))
 

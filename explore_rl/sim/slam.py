@@ -45,7 +45,8 @@ class Slam:
         self.isam = gtsam.ISAM2()
         self.graph = gtsam.NonlinearFactorGraph()  # every factor, for linearisation and copies
         prior_info = np.diag([1 / m.prior_xy_sigma ** 2, 1 / m.prior_xy_sigma ** 2, 1 / m.prior_theta_sigma ** 2])
-        prior = gtsam.PriorFactorPose2(X(0), gtsam.Pose2(*start_pose), gtsam.noiseModel.Gaussian.Information(prior_info))
+        prior = gtsam.PriorFactorPose2(X(0), gtsam.Pose2(*start_pose),
+                                       gtsam.noiseModel.Gaussian.Information(prior_info))
         self.graph.add(prior)
         values = gtsam.Values()
         values.insert(X(0), gtsam.Pose2(*start_pose))

@@ -1,0 +1,1 @@
+"""Evaluation: plots and (later) the paper's test protocol."""

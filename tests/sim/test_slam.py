@@ -1,0 +1,62 @@
+import gtsam
+import numpy as np
+from gtsam.symbol_shorthand import L, X
+
+from explore_rl.sim.config import ExplorerConfig
+from explore_rl.sim.slam import Slam
+from explore_rl.sim.world import World
+
+
+def _trajectory(steps=60, seed=5):
+    cfg = ExplorerConfig()
+    w = World(cfg, seed)
+    s = Slam(cfg, w.start_pose)
+    s.add_measurements(w.measure())
+    s.update()
+    rng = np.random.default_rng(seed)
+    for _ in range(steps):
+        odom = np.array([rng.uniform(0, 2), 0.0, rng.uniform(-0.6, 0.6)])
+        w.move(odom)
+        s.add_odometry(odom)
+        s.add_measurements(w.measure())
+        s.update()
+    return w, s
+
+
+def test_marginals_equal_gtsam_marginals():
+    _, s = _trajectory()
+    assert len(s.landmark_keys) >= 1
+    m = s.marginals()
+    gm = gtsam.Marginals(s.graph, s.isam.calculateEstimate())
+    for i in range(s.num_poses):
+        np.testing.assert_allclose(m.pose_cov[i], gm.marginalCovariance(X(i)), rtol=1e-7, atol=1e-12)
+    for j, k in enumerate(s.landmark_keys):
+        np.testing.assert_allclose(m.landmark_cov[j], gm.marginalCovariance(L(int(k))), rtol=1e-7, atol=1e-12)
+
+
+def test_active_joint_and_cross_covariances_equal_gtsam():
+    _, s = _trajectory(40, seed=8)
+    m = s.marginals()
+    gm = gtsam.Marginals(s.graph, s.isam.calculateEstimate())
+    active = [X(s.num_poses - 1)] + [L(int(k)) for k in s.landmark_keys]
+    for i in (0, 7, s.num_poses - 2):
+        keys = gtsam.KeyVector(active + [X(i)])
+        joint = gm.jointMarginalCovariance(keys).fullMatrix()
+        na = m.active_cov.shape[0]
+        np.testing.assert_allclose(m.active_cov, joint[:na, :na], rtol=1e-7, atol=1e-12)
+        np.testing.assert_allclose(m.pose_active_cross[i], joint[na:, :na], rtol=1e-6, atol=1e-11)
+
+
+def test_landmarks_sorted_and_initialised_from_first_sighting():
+    w, s = _trajectory(30)
+    assert np.all(np.diff(s.landmark_keys) > 0)
+    assert np.all(np.hypot(*(s.landmarks - w.landmarks[s.landmark_keys]).T) < 1.5)
+
+
+def test_copy_resolved_is_independent_and_equivalent():
+    _, s = _trajectory(20)
+    c = s.copy_resolved()
+    np.testing.assert_allclose(c.marginals().pose_cov[-1], s.marginals().pose_cov[-1], rtol=1e-6)
+    c.add_odometry(np.array([1.0, 0.0, 0.0]))
+    c.update()
+    assert c.num_poses == s.num_poses + 1 and len(s.odometry) == s.num_poses - 1
