@@ -17,6 +17,7 @@ from .paths import line_plan, path_cost
 from .prediction import BeliefPredictor
 from .reward import CandidateRewards, normalise
 from .slam import Marginals, Slam
+from .timing import phase
 from .world import World
 
 INITIAL_SCAN = np.array([1.0, 1.0, math.pi / 2])  # the reference's 4-step "360° scan" (a diamond)
@@ -71,16 +72,18 @@ class Explorer:
     def _step(self, odom: np.ndarray) -> None:
         """One low-level step: true motion, odometry factor, scan, iSAM2 update, map update."""
         before = self.world.pose[:2].copy()
-        self.world.move(odom)
-        self.slam.add_odometry(odom)
-        self.slam.add_measurements(self.world.measure())
-        self.slam.update()
+        with phase("slam_update"):
+            self.world.move(odom)
+            self.slam.add_odometry(odom)
+            self.slam.add_measurements(self.world.measure())
+            self.slam.update()
         self.distance += float(np.hypot(*(self.world.pose[:2] - before)))
         self.steps += 1
         self._refresh()
 
     def _refresh(self) -> None:
-        self.prob = self.maps.occupancy(self.slam.poses, self.slam.landmarks)
+        with phase("occupancy"):
+            self.prob = self.maps.occupancy(self.slam.poses, self.slam.landmarks)
         self.explored = explored_fraction(self.maps.grid, self.cfg, self.prob, self.maps.inner)
         self._decision = _Decision()
         if self.cfg.track_step_metrics:
@@ -110,36 +113,41 @@ class Explorer:
     def marginals(self) -> Marginals:
         """Marginal covariances of every pose and landmark (cached per step)."""
         self._require()
-        return self.slam.marginals()
+        if self.slam.has_marginals:
+            return self.slam.marginals()
+        with phase("marginals"):
+            return self.slam.marginals()
 
     def candidates(self) -> Candidates:
         """Candidate frontiers of the current belief (no ground truth)."""
         self._require()
         d = self._decision
         if d.candidates is None:
-            cells = frontier_cells(self.maps.grid, self.cfg, self.prob, self.maps.inner)
-            d.candidates = candidates(self.maps.grid, cells, self.maps.centres, self.slam.pose[:2],
-                                      self.slam.landmarks)
+            with phase("frontiers"):
+                cells = frontier_cells(self.maps.grid, self.cfg, self.prob, self.maps.inner)
+                d.candidates = candidates(self.maps.grid, cells, self.maps.centres, self.slam.pose[:2],
+                                          self.slam.landmarks)
         return d.candidates
 
     def virtual_map_traces(self) -> np.ndarray:
         """tr(Σ) of every virtual landmark (flat over the grid) for the current belief."""
         d = self._decision
         if d.traces is None:
-            _, d.traces = self.maps.build(self.slam.poses, self.marginals().pose_cov, self.slam.landmarks)
+            pose_cov = self.marginals().pose_cov
+            with phase("virtual_map"):
+                _, d.traces = self.maps.build(self.slam.poses, pose_cov, self.slam.landmarks)
         return d.traces
 
     def graph(self) -> ExplorationGraph:
         """The exploration graph of the current state (SLAM estimates, marginals and candidates only)."""
         d = self._decision
         if d.graph is None:
-            cands, marg, s = self.candidates(), self.marginals(), self.slam
-            traces = self.virtual_map_traces()
-            d.graph = build_graph(
-                s.poses, marg.pose_cov, s.landmarks, s.landmark_keys, marg.landmark_cov,
-                np.asarray(s.odometry).reshape(-1, 3), np.asarray(s.meas_pose, np.int64),
-                np.asarray(s.meas_key, np.int64), np.asarray(s.meas_range), cands, traces[cands.cells],
-                lambda pts: self.prob[self.maps.grid.cell_of(pts)], self.cfg.graph.angle_convention)
+            cands, marg, traces, s = self.candidates(), self.marginals(), self.virtual_map_traces(), self.slam
+            with phase("graph_build"):
+                d.graph = build_graph(
+                    s.poses, marg.pose_cov, s.landmarks, s.landmark_keys, marg.landmark_cov, s.odometry_array(),
+                    *s.measurement_arrays(), cands, traces[cands.cells],
+                    lambda pts: self.prob[self.maps.grid.cell_of(pts)], self.cfg.graph.angle_convention)
         return d.graph
 
     def plan(self, i: int) -> np.ndarray:
@@ -162,6 +170,15 @@ class Explorer:
             raise ValueError("reward.mode is 'none': candidate rewards are not computed")
         u0 = self.maps.utility(self.prob, self.virtual_map_traces(), 0.0)
         plans = [self.plan(i) for i in range(len(cands))]
+        with phase(f"reward_{mode}"):
+            raw = self._raw_rewards(mode, u0, plans)
+        out = normalise(raw)
+        if mode == self.cfg.reward.mode:
+            d.rewards = out
+        return out
+
+    def _raw_rewards(self, mode: str, u0: float, plans: list[np.ndarray]) -> np.ndarray:
+        """U0 − U1 of every candidate plan, U1 from the belief after the plan in the given mode."""
         if mode == "predict":
             pred = BeliefPredictor(self.cfg, self.slam.poses, self.slam.landmarks, self.slam.landmark_keys,
                                    self.marginals())
@@ -172,12 +189,8 @@ class Explorer:
         else:
             raise ValueError(f"reward.mode must be one of ('predict', 'simulate', 'none') (got {mode!r})")
         aw = self.cfg.reward.angle_weight
-        raw = np.array([u0 - self.maps.utility(prob, tr, path_cost(p, aw)) for (prob, tr), p in zip(after, plans,
-                                                                                                 strict=True)])
-        out = normalise(raw)
-        if mode == self.cfg.reward.mode:
-            d.rewards = out
-        return out
+        return np.array([u0 - self.maps.utility(prob, tr, path_cost(p, aw))
+                         for (prob, tr), p in zip(after, plans, strict=True)])
 
     def _simulate(self, plan: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Run ``plan`` on copies of the true world (noise streams copied) and of SLAM, re-solved."""

@@ -61,23 +61,50 @@ def covariance_intersection(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True)
-def fold_virtual_landmarks(info, pair_pose, pair_cell, pair_info, pose_ok):
-    """Fuse per-(pose, cell) predicted information matrices into the cells' information, pairs in pose
+def fold_virtual_landmarks(info, poses, pose_cov, pose_ok, pair_pose, pair_cell, centres, var_b, var_r):
+    """Predict each (pose, cell) virtual landmark's information and fuse it into the cell, pairs in pose
     order: the first observation replaces the prior, later ones are fused by covariance intersection.
-    ``info`` (C, 3) holds (i00, i01, i11) and is updated in place."""
+
+    Prediction (gtsam's bearing-range Jacobians, pose perturbed in its local frame):
+    Σ = Hl⁻¹ (Rm + Hx Σx Hxᵀ) Hl⁻ᵀ with Hx = [[dy/r², -dx/r², -1], [-dx/r, -dy/r, 0]] and
+    Hl⁻¹ = R · [[-dy, dx/r], [dx, dy/r]], (dx, dy) the cell in the robot frame.
+    ``info`` (C, 3) holds packed (i00, i01, i11) and is updated in place."""
     updated = np.zeros(info.shape[0], dtype=np.bool_)
     for k in range(pair_pose.shape[0]):
-        if not pose_ok[pair_pose[k]]:
+        p = pair_pose[k]
+        if not pose_ok[p]:
             continue
-        c = pair_cell[k]
-        if not updated[c]:
-            info[c, 0] = pair_info[k, 0]
-            info[c, 1] = pair_info[k, 1]
-            info[c, 2] = pair_info[k, 2]
-            updated[c] = True
+        cl = pair_cell[k]
+        c, s = np.cos(poses[p, 2]), np.sin(poses[p, 2])
+        gx, gy = centres[cl, 0] - poses[p, 0], centres[cl, 1] - poses[p, 1]
+        dx, dy = c * gx + s * gy, -s * gx + c * gy
+        r2 = dx * dx + dy * dy
+        r = np.sqrt(r2)
+        h0 = (dy / r2, -dx / r2, -1.0)
+        h1 = (-dx / r, -dy / r, 0.0)
+        s00, s01, s11 = var_b, 0.0, var_r
+        for i in range(3):
+            for j in range(3):
+                q = pose_cov[p, i, j]
+                s00 += h0[i] * q * h0[j]
+                s01 += h0[i] * q * h1[j]
+                s11 += h1[i] * q * h1[j]
+        k00, k01 = -c * dy - s * dx, (c * dx - s * dy) / r
+        k10, k11 = -s * dy + c * dx, (s * dx + c * dy) / r
+        # Σ = K S Kᵀ
+        a00 = k00 * s00 + k01 * s01
+        a01 = k00 * s01 + k01 * s11
+        a10 = k10 * s00 + k11 * s01
+        a11 = k10 * s01 + k11 * s11
+        c00 = a00 * k00 + a01 * k01
+        c01 = a00 * k10 + a01 * k11
+        c11 = a10 * k10 + a11 * k11
+        det = c00 * c11 - c01 * c01
+        i00, i01, i11 = c11 / det, -c01 / det, c00 / det
+        if not updated[cl]:
+            info[cl, 0], info[cl, 1], info[cl, 2] = i00, i01, i11
+            updated[cl] = True
         else:
-            r = _ci(info[c, 0], info[c, 1], info[c, 2], pair_info[k, 0], pair_info[k, 1], pair_info[k, 2])
-            info[c, 0] = r[0]
-            info[c, 1] = r[1]
-            info[c, 2] = r[2]
+            f = _ci(info[cl, 0], info[cl, 1], info[cl, 2], i00, i01, i11)
+            info[cl, 0], info[cl, 1], info[cl, 2] = f[0], f[1], f[2]
     return info

@@ -66,6 +66,20 @@ class Slam:
         return len(self.poses)
 
     @property
+    def has_marginals(self) -> bool:
+        """Whether the marginals of the current estimate are already computed."""
+        return self._marginals is not None
+
+    def odometry_array(self) -> np.ndarray:
+        """(T-1, 3) commanded odometry of the pose chain."""
+        return np.asarray(self.odometry, dtype=float).reshape(-1, 3)
+
+    def measurement_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Per bearing-range factor: pose index, landmark key, measured range."""
+        return (np.asarray(self.meas_pose, np.int64), np.asarray(self.meas_key, np.int64),
+                np.asarray(self.meas_range, float))
+
+    @property
     def pose(self) -> np.ndarray:
         """Current pose estimate (x, y, θ)."""
         return self.poses[-1]
