@@ -182,8 +182,13 @@ class Explorer:
         if mode == "predict":
             pred = BeliefPredictor(self.cfg, self.slam.poses, self.slam.landmarks, self.slam.landmark_keys,
                                    self.marginals())
-            beliefs = (pred.predict(p, (self.world.pose, self.world.landmarks)) for p in plans)
-            after = [self.maps.build(b.poses, b.pose_cov, b.landmarks) for b in beliefs]
+            past = self.maps.visibility(self.slam.poses)  # past poses do not move in belief space
+            t = self.slam.num_poses
+            after = []
+            for p in plans:
+                b = pred.predict(p, (self.world.pose, self.world.landmarks))
+                vis = self.maps.visibility(b.poses[t:], first_index=t, base=past)
+                after.append(self.maps.build(b.poses, b.pose_cov, b.landmarks, vis))
         elif mode == "simulate":
             after = [self._simulate(p) for p in plans]
         else:

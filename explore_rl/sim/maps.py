@@ -8,7 +8,7 @@ import numpy as np
 
 from .config import ExplorerConfig
 from .geometry import Grid
-from .occupancy import occupancy_logodds, probabilities, visibility
+from .occupancy import Visibility, occupancy_logodds, probabilities, visibility
 from .virtual_map import covariance_traces, virtual_map_information
 
 
@@ -31,9 +31,19 @@ class MapContext:
         vis = visibility(self.grid, self.cfg, poses, self.centres)
         return probabilities(occupancy_logodds(self.grid, self.cfg, vis, landmarks))
 
-    def build(self, poses: np.ndarray, pose_cov: np.ndarray, landmarks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(occupancy probabilities, virtual-landmark covariance traces), both flat over the grid."""
+    def visibility(self, poses: np.ndarray, first_index: int = 0, base: Visibility | None = None) -> Visibility:
+        """(pose, cell) pairs of ``poses``, numbered from ``first_index`` and appended to ``base``."""
         vis = visibility(self.grid, self.cfg, poses, self.centres)
+        vis.pose += first_index
+        if base is None:
+            return vis
+        return Visibility(*(np.concatenate([getattr(base, f), getattr(vis, f)]) for f in Visibility.FIELDS))
+
+    def build(self, poses: np.ndarray, pose_cov: np.ndarray, landmarks: np.ndarray,
+              vis: Visibility | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(occupancy probabilities, virtual-landmark covariance traces), both flat over the grid.
+        ``vis`` may hold the pairs of all ``poses`` already (e.g. cached past poses + a plan's new ones)."""
+        vis = visibility(self.grid, self.cfg, poses, self.centres) if vis is None else vis
         prob = probabilities(occupancy_logodds(self.grid, self.cfg, vis, landmarks))
         info = virtual_map_information(self.cfg, self.grid.size, poses, pose_cov, vis, self.centres)
         return prob, covariance_traces(info)

@@ -30,6 +30,8 @@ class Visibility:
     bearing: np.ndarray
     range: np.ndarray
 
+    FIELDS = ("pose", "cell", "bearing", "range")
+
 
 def visibility(grid: Grid, cfg: ExplorerConfig, poses: np.ndarray, centres: np.ndarray) -> Visibility:
     """Pairs passing the range check without the minimum range (the occupancy map's check)."""

@@ -1,8 +1,8 @@
 """Belief-space forward simulation of a candidate path (the fast ``predict`` reward and the EM planner).
 
 The path's new poses and expected (noise-free) measurements are added, linearised at the predicted
-estimates, to the information of the *active* set a = (current pose, mapped landmarks); nothing is
-re-solved. Past poses are conditionally independent of the new factors given a, so their marginals
+estimates, to the information of the *active* set a = (current pose, the mapped landmarks the path
+sees); nothing is re-solved. Past poses are conditionally independent of the new factors given a, so their marginals
 shrink by a low-rank correction through Cov(pose_i, a):  Σ'_ii = Σ_ii − G_i (Σ_aa − Σ'_aa) G_iᵀ,
 G = Cov(·, a) Σ_aa⁻¹.
 """
@@ -28,15 +28,16 @@ class PredictedBelief:
 
 
 class BeliefPredictor:
-    """Shared per-decision work (G = Cov(·, a) Σ_aa⁻¹), then one cheap prediction per candidate."""
+    """Belief-space prediction of candidate plans from one decision point's estimates and marginals.
+
+    Only the active variables a plan touches (the current pose and the mapped landmarks it sees) enter
+    the small joint solve; every other variable is conditionally independent of the new factors given
+    them, so the restricted correction is exact for the linear-Gaussian model."""
 
     def __init__(self, cfg: ExplorerConfig, poses: np.ndarray, landmarks: np.ndarray, landmark_keys: np.ndarray,
                  marg: Marginals):
         self.cfg = cfg
         self.poses, self.landmarks, self.landmark_keys, self.marg = poses, landmarks, landmark_keys, marg
-        self.active_info = np.linalg.inv(marg.active_cov)
-        self.active_info = 0.5 * (self.active_info + self.active_info.T)
-        self.gain = marg.pose_active_cross @ self.active_info  # (T, 3, na)
         m, s = cfg.motion, cfg.sensor
         self.odom_w = np.diag([1 / m.translation_sigma ** 2, 1 / m.translation_sigma ** 2, 1 / m.rotation_sigma ** 2])
         self.meas_w = np.diag([1 / s.bearing_sigma ** 2, 1 / s.range_sigma ** 2])
@@ -45,8 +46,7 @@ class BeliefPredictor:
         """Predict the belief after executing ``odoms``. ``truth`` = (true pose, true landmarks) decides
         which landmarks are seen (the oracle reward); ``None`` uses only the estimates (EM planner)."""
         s = self.cfg.sensor
-        nl = len(self.landmarks)
-        na, k = 3 + 2 * nl, len(odoms)
+        nl, k = len(self.landmarks), len(odoms)
         est = np.empty((k, 3))
         prev = self.poses[-1]
         for j in range(k):
@@ -75,16 +75,23 @@ class BeliefPredictor:
                 b, r = bearing_range(est[j][None, :], self.landmarks)
                 for i in np.nonzero((r > s.min_range) & (r < s.max_range) & (np.abs(b) < s.max_bearing))[0]:
                     meas.append((j, int(i)))
+        # the touched active set a': current pose + mapped landmarks seen on the path
+        touched = sorted({i for _, i in meas if i < nl})
+        ix = np.array([0, 1, 2] + [3 + 2 * i + d for i in touched for d in (0, 1)], dtype=np.int64)
+        slot_of = {i: 3 + 2 * n for n, i in enumerate(touched)}
+        na = len(ix)
         n_new_lm = len(lm_est) - nl
         dim = na + 3 * k + 2 * n_new_lm
+        prior_cov = self.marg.active_cov[np.ix_(ix, ix)]
+        prior_info = np.linalg.inv(prior_cov)
         lam = np.zeros((dim, dim))
-        lam[:na, :na] = self.active_info
+        lam[:na, :na] = 0.5 * (prior_info + prior_info.T)
 
         def pose_slot(j: int) -> int:  # j = -1 is the current pose
             return 0 if j < 0 else na + 3 * j
 
         def lm_slot(i: int) -> int:
-            return 3 + 2 * i if i < nl else na + 3 * k + 2 * (i - nl)
+            return slot_of[i] if i < nl else na + 3 * k + 2 * (i - nl)
 
         for j in range(k):
             h1 = -adjoint_inverse(odoms[j])
@@ -101,8 +108,9 @@ class BeliefPredictor:
             lam[b_:b_ + 2, a:a + 3] += hl.T @ self.meas_w @ hx
             lam[b_:b_ + 2, b_:b_ + 2] += hl.T @ self.meas_w @ hl
         cov = np.linalg.inv(lam)
-        drop = self.marg.active_cov - cov[:na, :na]
-        old = self.marg.pose_cov - np.einsum("tia,ab,tjb->tij", self.gain, drop, self.gain)
+        drop = prior_cov - cov[:na, :na]
+        gain = self.marg.pose_active_cross[:, :, ix] @ prior_info  # (T, 3, na)
+        old = self.marg.pose_cov - np.einsum("tia,ab,tjb->tij", gain, drop, gain)
         new = np.zeros((k, 3, 3))
         for j in range(k):
             new[j] = cov[na + 3 * j: na + 3 * j + 3, na + 3 * j: na + 3 * j + 3]

@@ -78,3 +78,31 @@ def test_predict_agrees_with_simulate_on_a_short_path(explored_state):
     # no path: the prediction is the current belief
     same = pred.predict(np.zeros((0, 3)), (ex.world.pose, ex.world.landmarks))
     np.testing.assert_allclose(same.pose_cov, ex.marginals().pose_cov, rtol=1e-6, atol=1e-10)
+
+
+def test_belief_prediction_equals_gtsam_marginals_of_the_augmented_graph(explored_state):
+    """Without ground truth (the EM planner's mode) the prediction is the exact linear-Gaussian
+    posterior: gtsam's marginals of the graph plus the plan's zero-residual factors."""
+    ex = explored_state
+    plan = ex.plan(len(ex.candidates()) - 1)
+    pred = BeliefPredictor(ex.cfg, ex.slam.poses, ex.slam.landmarks, ex.slam.landmark_keys, ex.marginals())
+    b = pred.predict(plan, truth=None)
+    graph = gtsam.NonlinearFactorGraph(ex.slam.graph)
+    values = gtsam.Values(ex.slam.isam.calculateEstimate())
+    s, t = ex.cfg.sensor, ex.slam.num_poses
+    odom_noise = gtsam.noiseModel.Diagonal.Sigmas(np.array([0.1, 0.1, np.radians(0.2)]))
+    meas_noise = gtsam.noiseModel.Diagonal.Sigmas(np.array([s.bearing_sigma, s.range_sigma]))
+    n_meas = 0
+    for j, odom in enumerate(plan):
+        graph.add(gtsam.BetweenFactorPose2(X(t + j - 1), X(t + j), gtsam.Pose2(*odom), odom_noise))
+        pose = gtsam.Pose2(*b.poses[t + j])
+        values.insert(X(t + j), pose)
+        for k, lm in zip(ex.slam.landmark_keys, ex.slam.landmarks, strict=True):
+            bearing, rng = pose.bearing(gtsam.Point2(*lm)), pose.range(gtsam.Point2(*lm))
+            if s.min_range < rng < s.max_range and abs(bearing.theta()) < s.max_bearing:
+                graph.add(gtsam.BearingRangeFactor2D(X(t + j), L(int(k)), bearing, rng, meas_noise))
+                n_meas += 1
+    assert n_meas > 0  # the check must exercise the landmark part of the active set
+    gm = gtsam.Marginals(graph, values)
+    for i in list(range(0, t, 7)) + list(range(t, t + len(plan))):
+        np.testing.assert_allclose(b.pose_cov[i], gm.marginalCovariance(X(i)), rtol=1e-5, atol=1e-10)
