@@ -15,6 +15,8 @@ from omegaconf import DictConfig, OmegaConf
 from explore_rl.sim.config import ConfigError, ExplorerConfig
 from explore_rl.sim.explorer import Explorer
 
+from . import CONF_DIR
+
 
 def run_episode(cfg: DictConfig, out_dir: Path) -> dict:
     """The episode itself; returns the final metrics."""
@@ -50,7 +52,7 @@ def run_episode(cfg: DictConfig, out_dir: Path) -> dict:
     return final
 
 
-@hydra.main(config_path="../../conf", config_name="episode", version_base="1.3")
+@hydra.main(config_path=CONF_DIR, config_name="episode", version_base="1.3")
 def _main(cfg: DictConfig) -> None:
     try:
         run_episode(cfg, Path(HydraConfig.get().runtime.output_dir))

@@ -45,13 +45,7 @@ def plot_episode_map(ex: Explorer, path: str | os.PathLike, title: str | None = 
     m = ex.metrics()
     fig.suptitle(title or (f"seed {ex.seed}: {ex.steps} steps, explored {m['explored']:.0%}, landmark error "
                            f"{m['landmark_error']:.3f} m, max loc. unc. {m['max_localisation_uncertainty']:.3f}"))
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".tmp.png")
-    fig.savefig(tmp, dpi=110)
-    plt.close(fig)
-    os.replace(tmp, path)
-    return path
+    return _save(fig, path)
 
 
 def plot_metric_curves(records: list[dict], path: str | os.PathLike) -> Path:
@@ -64,9 +58,67 @@ def plot_metric_curves(records: list[dict], path: str | os.PathLike) -> Path:
         ax.set_xlabel("env step")
         ax.set_title(k.replace("_", " "))
         ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
+def _save(fig, path: Path) -> Path:
     path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(".tmp.png")
-    fig.savefig(tmp, dpi=100)
+    fig.savefig(tmp, dpi=110)
     plt.close(fig)
     os.replace(tmp, path)
     return path
+
+
+def plot_comparison_curves(trials: list[dict], out_dir: str | os.PathLike) -> list[Path]:
+    """Per map size: landmark error, max localisation uncertainty and map entropy against env step,
+    mean with a 95 % CI band, one colour per method (the paper's Figs. 5-6)."""
+    from scipy import stats
+
+    from .summary import SUMMARY_METRICS, group_trials, padded_curve
+
+    groups = group_trials(trials)
+    methods = sorted({m for m, _ in groups})
+    colours = {m: plt.cm.tab10(i % 10) for i, m in enumerate(methods)}
+    paths = []
+    for size in sorted({s for _, s in groups}):
+        fig, axes = plt.subplots(1, 3, figsize=(15, 4.2), constrained_layout=True)
+        for (method, s), group in groups.items():
+            if s != size:
+                continue
+            horizon = int(group[0]["spec"]["horizon"])
+            x = np.arange(1, horizon + 1)
+            for ax, metric in zip(axes, SUMMARY_METRICS, strict=True):
+                curves = np.stack([padded_curve(t, metric, horizon) for t in group])
+                mean = curves.mean(0)
+                ax.plot(x, mean, color=colours[method], label=f"{method} (n={len(group)})")
+                if len(group) > 1:
+                    half = stats.t.ppf(0.975, len(group) - 1) * curves.std(0, ddof=1) / np.sqrt(len(group))
+                    ax.fill_between(x, mean - half, mean + half, color=colours[method], alpha=0.2, lw=0)
+        for ax, metric in zip(axes, SUMMARY_METRICS, strict=True):
+            ax.set_xlabel("env step")
+            ax.set_title(metric.replace("_", " "))
+            ax.grid(alpha=0.3)
+        axes[0].set_ylabel(f"{size:g} m maps")
+        axes[0].legend(fontsize=8)
+        paths.append(_save(fig, Path(out_dir) / f"curves_{size:g}m.png"))
+    return paths
+
+
+def plot_decision_times(rows: list[dict], path: str | os.PathLike) -> Path:
+    """Median decision time (bars: p95) against map size on a log axis, per method (the paper's Fig. 4)."""
+    fig, ax = plt.subplots(figsize=(6.5, 4.2), constrained_layout=True)
+    for i, method in enumerate(sorted({r["method"] for r in rows})):
+        sub = sorted((r for r in rows if r["method"] == method), key=lambda r: r["map_size"])
+        x = np.array([r["map_size"] for r in sub]) + (i - 1.5) * 0.6
+        med = np.array([r["decision_ms_median"] for r in sub])
+        p95 = np.array([r["decision_ms_p95"] for r in sub])
+        ax.errorbar(x, med, yerr=[np.zeros_like(med), np.maximum(p95 - med, 0)], marker="o", capsize=3,
+                    label=method, color=plt.cm.tab10(i % 10))
+    ax.set_yscale("log")
+    ax.set_xlabel("map size [m]")
+    ax.set_ylabel("decision time [ms] (median, bar to p95)")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    return _save(fig, path)
