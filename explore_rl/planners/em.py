@@ -2,9 +2,13 @@
 
 For every candidate, the plan is forward-simulated in belief space using only what the robot knows
 (estimated landmarks, expected noise-free measurements, no ground truth); the chosen candidate minimises
-the virtual-map uncertainty after the plan plus the weighted path distance. By default the uncertainty
-counts only cells with p > 0.49 (unknown and landmark cells, the reference's ``calculateUncertainty_EM``),
-so seeing new ground lowers it too.
+the virtual-map uncertainty after the plan plus the weighted path distance.
+
+As in Wang & Englot's planner (SPEC §8.3), the occupancy map is *not* updated along the plan: the cost
+sums tr(Σ) over the cells that are unknown or occupied *now* (p > 0.49, ``calculateUncertainty_EM``),
+re-predicted from the plan's poses. So seeing unknown ground pays off in proportion to how well the
+robot is localised when it sees it, which is the trade-off EM makes. ``uncertainty_cells="all"`` sums
+every cell instead (like the training reward).
 """
 
 from __future__ import annotations
@@ -39,15 +43,15 @@ class EMPlanner:
         past = ex.maps.visibility(ex.slam.poses)
         t = ex.slam.num_poses
         r = ex.cfg.reward
+        keep = ex.prob > self.unknown_above if self.uncertainty_cells == "unknown" else slice(None)
+        f_known = float((ex.prob < r.occupancy_threshold).mean())
+        w_d = r.distance_weight0 - (r.distance_weight0 - r.distance_weight1) * f_known
         out = np.empty(len(cands))
         for i in range(len(cands)):
             plan = ex.plan(i)
             b = pred.predict(plan, truth=None)
             vis = ex.maps.visibility(b.poses[t:], first_index=t, base=past)
-            prob, traces = ex.maps.build(b.poses, b.pose_cov, b.landmarks, vis)
-            keep = prob > self.unknown_above if self.uncertainty_cells == "unknown" else slice(None)
-            f_known = float((prob < r.occupancy_threshold).mean())
-            w_d = r.distance_weight0 - (r.distance_weight0 - r.distance_weight1) * f_known
+            _, traces = ex.maps.build(b.poses, b.pose_cov, b.landmarks, vis)
             out[i] = traces[keep].sum() + w_d * path_cost(plan, r.angle_weight)
         return out
 
