@@ -52,7 +52,7 @@ def run_episode(cfg: DictConfig, out_dir: Path) -> dict:
     return final
 
 
-@hydra.main(config_path=CONF_DIR, config_name="episode", version_base="1.3")
+@hydra.main(config_path=f"{CONF_DIR}/tools", config_name="episode", version_base="1.3")
 def _main(cfg: DictConfig) -> None:
     try:
         run_episode(cfg, Path(HydraConfig.get().runtime.output_dir))

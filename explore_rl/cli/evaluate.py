@@ -10,6 +10,7 @@ import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
+from explore_rl.algos.policy import load_policy
 from explore_rl.planners import PLANNERS, make_planner
 from explore_rl.sim.config import ConfigError
 
@@ -20,11 +21,11 @@ from . import CONF_DIR
 
 def trial_specs(cfg: DictConfig) -> list[TrialSpec]:
     """Validate the arguments (one-line errors naming the field) and list the trials."""
-    if cfg.planner == "policy":
-        raise ConfigError("planner=policy needs a trained policy loader, which arrives with the learning issue; "
-                          f"use one of {sorted(PLANNERS)}")
-    if cfg.planner not in PLANNERS:
-        raise ConfigError(f"planner must be one of {sorted(PLANNERS)} (got {cfg.planner!r})")
+    known = sorted([*PLANNERS, "policy"])
+    if cfg.planner not in known:
+        raise ConfigError(f"planner must be one of {known} (got {cfg.planner!r})")
+    if cfg.planner == "policy" and cfg.checkpoint is None:
+        raise ConfigError("checkpoint must be given with planner=policy (a policy.pt from explore_rl.train)")
     if cfg.checkpoint is not None and not Path(cfg.checkpoint).is_file():
         raise ConfigError(f"checkpoint {cfg.checkpoint!r} does not exist")
     size = cfg.env.map_size
@@ -38,12 +39,19 @@ def trial_specs(cfg: DictConfig) -> list[TrialSpec]:
         raise ConfigError(f"workers must be an integer >= 1 or null (got {cfg.workers!r})")
     horizon = horizon_for(size, cfg.env.horizon)
     options = OmegaConf.to_container(cfg.planner_options, resolve=True)
-    try:
-        make_planner(cfg.planner, **options)
-    except (TypeError, ValueError) as e:
-        raise ConfigError(f"planner_options: {e}") from e
+    if cfg.planner == "policy":
+        options = {"checkpoint": str(Path(cfg.checkpoint).resolve())}
+        try:
+            load_policy(options["checkpoint"])
+        except (ValueError, RuntimeError, KeyError) as e:
+            raise ConfigError(f"checkpoint {cfg.checkpoint!r}: {e}") from e
+    else:
+        try:
+            make_planner(cfg.planner, **options)
+        except (TypeError, ValueError) as e:
+            raise ConfigError(f"planner_options: {e}") from e
     explorer = OmegaConf.to_container(cfg.explorer, resolve=True)
-    specs = [TrialSpec(cfg.planner, float(size), seed, horizon, options, explorer)
+    specs = [TrialSpec(str(cfg.name), float(size), seed, horizon, options, explorer, cfg.planner)
              for seed in range(cfg.first_seed, cfg.first_seed + cfg.trials)]
     explorer_config(specs[0])  # validates the simulator overrides before any work
     return specs
@@ -54,7 +62,7 @@ def evaluate(cfg: DictConfig, run_dir: Path) -> dict:
     specs = trial_specs(cfg)
     run_dir.mkdir(parents=True, exist_ok=True)
     write_json_atomic(run_dir / "config.resolved.json", OmegaConf.to_container(cfg, resolve=True))
-    print(f"{cfg.planner} on {specs[0].map_size:g} m maps: {len(specs)} trials, horizon {specs[0].horizon} "
+    print(f"{cfg.name} on {specs[0].map_size:g} m maps: {len(specs)} trials, horizon {specs[0].horizon} "
           f"env steps -> {run_dir}", flush=True)
     trials = run_protocol(specs, run_dir, cfg.workers, cfg.resume, cfg.progress)
     paths = build_report(trials, run_dir)
@@ -64,7 +72,7 @@ def evaluate(cfg: DictConfig, run_dir: Path) -> dict:
     return paths
 
 
-@hydra.main(config_path=CONF_DIR, config_name="evaluate", version_base="1.3")
+@hydra.main(config_path=f"{CONF_DIR}/tools", config_name="evaluate", version_base="1.3")
 def _main(cfg: DictConfig) -> None:
     try:
         evaluate(cfg, Path(HydraConfig.get().runtime.output_dir))

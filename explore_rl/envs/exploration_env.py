@@ -19,7 +19,33 @@ from explore_rl.sim.config import ConfigError, ExplorerConfig
 from explore_rl.sim.explorer import Explorer
 from explore_rl.sim.graph import ExplorationGraph
 
-METRIC_KEYS = ("explored", "landmark_error", "max_localisation_uncertainty", "map_entropy", "distance")
+METRIC_KEYS = ("explored", "landmark_error", "max_localisation_uncertainty", "map_entropy", "distance", "env_steps")
+METRIC_SOURCES = {"env_steps": "step"}
+
+
+def padded_graph(graph: ExplorationGraph, max_nodes: int, max_edges: int, num_actions: int) -> tuple[dict, bool]:
+    """The graph as fixed-size tensors with masks; ``overflow`` is True when it does not fit (then the
+    edges and frontiers are left empty: the env truncates the episode)."""
+    m, e, a = max_nodes, max_edges, num_actions
+    n, ne, nf = graph.num_nodes, graph.edge_index.shape[1], len(graph.frontier_nodes)
+    overflow = n > m or ne > e or nf > a
+    x = torch.zeros(m, 5)
+    x[:min(n, m)] = torch.from_numpy(graph.x[:m])
+    nm = torch.zeros(m, dtype=torch.bool)
+    nm[:min(n, m)] = True
+    ei = torch.zeros(2, e, dtype=torch.int64)
+    ew = torch.zeros(e)
+    em = torch.zeros(e, dtype=torch.bool)
+    fi = torch.zeros(a, dtype=torch.int64)
+    am = torch.zeros(a, dtype=torch.bool)
+    if not overflow:
+        ei[:, :ne] = torch.from_numpy(graph.edge_index)
+        ew[:ne] = torch.from_numpy(graph.edge_weight)
+        em[:ne] = True
+        fi[:nf] = torch.from_numpy(graph.frontier_nodes)
+        am[:nf] = True
+    return {"x": x, "node_mask": nm, "edge_index": ei, "edge_weight": ew, "edge_mask": em,
+            "frontier_index": fi, "action_mask": am}, overflow
 
 
 @dataclass(frozen=True)
@@ -86,32 +112,11 @@ class ExplorationEnv(EnvBase):
         self._rng = np.random.default_rng(self.cfg.seed if seed is None else int(seed))
 
     def _observation(self, graph: ExplorationGraph, loop_closure: bool = False) -> tuple[dict, bool]:
-        """Padded tensors of the graph; the flag is True when it does not fit (truncate the episode)."""
-        m, e, a = self.cfg.max_nodes, self.cfg.max_edges, self.num_actions
-        n, ne, nf = graph.num_nodes, graph.edge_index.shape[1], len(graph.frontier_nodes)
-        overflow = n > m or ne > e
-        n, ne = min(n, m), min(ne, e)
-        x = torch.zeros(m, 5)
-        x[:n] = torch.from_numpy(graph.x[:n])
-        ei = torch.zeros(2, e, dtype=torch.int64)
-        ew = torch.zeros(e)
-        em = torch.zeros(e, dtype=torch.bool)
-        if not overflow:
-            ei[:, :ne] = torch.from_numpy(graph.edge_index)
-            ew[:ne] = torch.from_numpy(graph.edge_weight)
-            em[:ne] = True
-        fi = torch.zeros(a, dtype=torch.int64)
-        am = torch.zeros(a, dtype=torch.bool)
-        if not overflow:
-            fi[:nf] = torch.from_numpy(graph.frontier_nodes)
-            am[:nf] = True
-        nm = torch.zeros(m, dtype=torch.bool)
-        nm[:n] = True
-        ex = self.explorer
-        metrics = ex.metrics()
-        out = {"x": x, "node_mask": nm, "edge_index": ei, "edge_weight": ew, "edge_mask": em,
-               "frontier_index": fi, "action_mask": am, "loop_closure": torch.tensor([loop_closure])}
-        out.update({k: torch.tensor([metrics[k]], dtype=torch.float32) for k in METRIC_KEYS})
+        """Padded graph tensors plus the scalar metrics; the flag is True when the graph did not fit."""
+        out, overflow = padded_graph(graph, self.cfg.max_nodes, self.cfg.max_edges, self.num_actions)
+        metrics = self.explorer.metrics()
+        out["loop_closure"] = torch.tensor([loop_closure])
+        out.update({k: torch.tensor([metrics[METRIC_SOURCES.get(k, k)]], dtype=torch.float32) for k in METRIC_KEYS})
         return out, overflow
 
     def _reset(self, tensordict: TensorDictBase | None = None, **kwargs) -> TensorDictBase:

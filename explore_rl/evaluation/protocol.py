@@ -48,6 +48,7 @@ class TrialSpec:
     horizon: int
     planner_options: dict = field(default_factory=dict)
     explorer: dict = field(default_factory=dict)
+    planner: str = ""  # the planner kind; empty = ``method`` (a policy's method is its own name)
 
     @property
     def key(self) -> str:
@@ -68,7 +69,13 @@ def explorer_config(spec: TrialSpec) -> ExplorerConfig:
 def run_trial(spec: TrialSpec) -> dict:
     """Run one trial and return its records (plain data, JSON-serialisable)."""
     ex = Explorer(explorer_config(spec)).reset(spec.seed)
-    planner = make_planner(spec.method, **spec.planner_options)
+    kind = spec.planner or spec.method
+    if kind == "policy":
+        from explore_rl.algos.policy import policy_planner  # torch only where a policy is evaluated
+
+        planner = policy_planner(spec.planner_options["checkpoint"], name=spec.method)
+    else:
+        planner = make_planner(kind, **spec.planner_options)
     planner.reset(spec.seed)
     decisions = []
     t_start = time.perf_counter()

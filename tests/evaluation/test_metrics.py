@@ -4,8 +4,12 @@ import numpy as np
 import pytest
 
 from explore_rl.sim.geometry import Grid
-from explore_rl.sim.metrics import (binary_map_entropy, landmark_error, max_localisation_uncertainty,
-                                    reference_map_entropy)
+from explore_rl.sim.metrics import (
+    binary_map_entropy,
+    landmark_error,
+    max_localisation_uncertainty,
+    reference_map_entropy,
+)
 
 
 def test_landmark_error_charges_unmapped_landmarks_one_metre():

@@ -1,0 +1,4 @@
+defaults:
+  - algo_schema
+  - _self_
+name: dqn

@@ -1,0 +1,3 @@
+defaults:
+  - buffer_schema
+  - _self_

@@ -1,0 +1,3 @@
+defaults:
+  - checkpoint_schema
+  - _self_

@@ -1,0 +1,3 @@
+defaults:
+  - collector_schema
+  - _self_

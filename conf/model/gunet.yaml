@@ -1,0 +1,6 @@
+defaults:
+  - model_schema
+  - _self_
+backbone: gunet
+hidden: 64
+layers: 3

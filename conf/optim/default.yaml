@@ -1,0 +1,3 @@
+defaults:
+  - optim_schema
+  - _self_

@@ -1,0 +1,121 @@
+"""A2C over frontier slots (SPEC §7.2) on TorchRL parts: a masked categorical actor over the frontiers,
+a graph-level critic, n-step returns as in the reference (GAE with λ = 1) or GAE, and an entropy bonus
+that has a gradient (the reference's was detached)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import torch
+from omegaconf import DictConfig
+from tensordict.nn import TensorDictModule
+from torchrl.collectors import Collector, MultiSyncCollector
+from torchrl.modules import MaskedCategorical, ProbabilisticActor, ValueOperator
+from torchrl.objectives import A2CLoss
+from torchrl.objectives.value import GAE
+
+from explore_rl.models import GRAPH_KEYS, POLICY_KEYS, FrontierNet, MCDropout, ValueNet
+
+from .common import (
+    TrainingMonitor,
+    env_factory,
+    evaluate_policy,
+    model_config,
+    rng_state,
+    save_checkpoint,
+    seed_everything,
+    set_rng_state,
+)
+from .policy import graph_scorer, save_policy
+
+
+def make_a2c_parts(cfg: DictConfig, action_spec):
+    """(actor network, actor, critic, advantage module, loss)."""
+    ex = cfg.exploration
+    drop = MCDropout(ex.p_init, ex.p_end, ex.annealing_steps, ex.hold_steps, ex.p_train) \
+        if ex.kind == "mc_dropout" and ex.p_init > 0 else None
+    net = FrontierNet(model_config(cfg), drop)
+    actor = ProbabilisticActor(TensorDictModule(net, in_keys=list(POLICY_KEYS), out_keys=["logits"]),
+                               in_keys={"logits": "logits", "mask": "action_mask"}, out_keys=["action"],
+                               distribution_class=MaskedCategorical, return_log_prob=True, spec=action_spec)
+    critic = ValueOperator(ValueNet(model_config(cfg), cfg.model.value_hidden), in_keys=list(GRAPH_KEYS))
+    if cfg.algo.value_estimator not in ("nstep", "gae"):
+        raise ValueError(f"algo.value_estimator must be 'nstep' or 'gae' (got {cfg.algo.value_estimator!r})")
+    lmbda = 1.0 if cfg.algo.value_estimator == "nstep" else cfg.algo.gae_lambda
+    advantage = GAE(gamma=cfg.algo.gamma, lmbda=lmbda, value_network=critic, deactivate_vmap=True)
+    loss = A2CLoss(actor, critic, entropy_coeff=cfg.algo.entropy_coeff, critic_coeff=cfg.algo.critic_coeff,
+                   loss_critic_type="l2")
+    return net, actor, critic, advantage, loss
+
+
+def train_a2c(cfg: DictConfig, run_dir: Path) -> Path:
+    """The A2C loop: collect ``frames_per_batch`` decisions, advantages, one update; returns the policy file."""
+    seed_everything(cfg.seed)
+    torch.set_num_threads(1)
+    factory = env_factory(cfg)
+    probe = factory()
+    net, actor, critic, advantage, loss = make_a2c_parts(cfg, probe.action_spec)
+    probe.close()
+    optim = torch.optim.Adam(loss.parameters(), lr=cfg.optim.lr)
+    ckpt_path = run_dir / "checkpoint.pt"
+    frames, updates, episodes = 0, 0, 0
+    if cfg.checkpoint.resume and ckpt_path.exists():
+        state = torch.load(ckpt_path, map_location="cpu", weights_only=False)
+        loss.load_state_dict(state["loss"])
+        optim.load_state_dict(state["optim"])
+        frames, updates, episodes = state["frames"], state["updates"], state["episodes"]
+        set_rng_state(state["rng"])
+        print(f"resumed from {ckpt_path} at {frames} decisions, {updates} updates")
+    total, fpb = cfg.collector.total_frames, cfg.collector.frames_per_batch
+    monitor = TrainingMonitor(cfg, run_dir, total, frames)
+    monitor.episodes = episodes
+    if frames == 0:
+        monitor.log_hparams()
+
+    def checkpoint() -> None:
+        save_checkpoint(ckpt_path, {"loss": loss.state_dict(), "optim": optim.state_dict(), "frames": frames,
+                                    "updates": updates, "episodes": monitor.episodes, "rng": rng_state(),
+                                    "config": dict(cfg)})
+
+    remaining = max(0, total - frames)
+    last_ckpt, last_eval = frames, frames
+    if remaining > 0:
+        remaining = ((remaining + fpb - 1) // fpb) * fpb
+        kwargs = dict(frames_per_batch=fpb, total_frames=remaining, auto_register_policy_transforms=False)
+        collector = MultiSyncCollector([factory] * cfg.collector.workers, actor, **kwargs) \
+            if cfg.collector.workers > 1 else Collector(factory, actor, **kwargs)
+        collector.set_seed(cfg.seed + frames)
+        try:
+            for data in collector:
+                with torch.no_grad():
+                    advantage(data)
+                flat = data.reshape(-1)
+                out = loss(flat)
+                total_loss = out["loss_objective"] + out["loss_critic"] + out.get("loss_entropy", 0.0)
+                optim.zero_grad()
+                total_loss.backward()
+                torch.nn.utils.clip_grad_value_(loss.parameters(), cfg.optim.grad_clip_value)
+                torch.nn.utils.clip_grad_norm_(loss.parameters(), cfg.optim.max_grad_norm)
+                optim.step()
+                updates += 1
+                frames += flat.numel()
+                if net.drop is not None:
+                    net.drop.step(flat.numel())
+                collector.update_policy_weights_()
+                extra = {"train/loss_objective": out["loss_objective"].item(),
+                         "train/loss_critic": out["loss_critic"].item(),
+                         "train/entropy": out["entropy"].mean().item() if "entropy" in out.keys() else float("nan")}
+                monitor.observe(flat, frames, extra)
+                if frames - last_ckpt >= cfg.checkpoint.interval:
+                    checkpoint()
+                    last_ckpt = frames
+                if cfg.eval.interval and frames - last_eval >= cfg.eval.interval:
+                    last_eval = frames
+                    for k, v in evaluate_policy(graph_scorer(net), cfg).items():
+                        monitor.logger.log_scalar(k, v, step=frames)
+        finally:
+            collector.shutdown()
+    checkpoint()
+    monitor.close()
+    return save_policy(run_dir / "policy.pt", net, model_config(cfg),
+                       {"algo": "a2c", "decisions": frames, "updates": updates, "episodes": monitor.episodes})

@@ -1,0 +1,75 @@
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import torch
+
+from explore_rl.algos.dqn import make_dqn_parts, train_dqn
+from explore_rl.algos.policy import load_policy, policy_planner
+from explore_rl.envs import make_env
+from explore_rl.sim.config import ExplorerConfig
+from explore_rl.sim.explorer import Explorer
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _small(cfg, total):
+    cfg.collector.total_frames, cfg.collector.frames_per_batch = total, 8
+    cfg.algo.init_random_frames, cfg.algo.batch_size = 8, 8
+    cfg.checkpoint.interval = 8
+    cfg.exploration.annealing_steps, cfg.exploration.hold_steps = 100, 0
+    return cfg
+
+
+@pytest.mark.timeout(600)
+def test_checkpoint_resume_continues_counters_and_parameters(cfg, tmp_path):
+    run = Path(cfg.run_dir)
+    policy = train_dqn(_small(cfg, 24), run)
+    state = torch.load(run / "checkpoint.pt", weights_only=False)
+    assert state["frames"] == 24 and state["updates"] >= 1
+    # a fresh process state loaded from the checkpoint has the saved parameters and schedule
+    env = make_env({"max_nodes": 256, "max_edges": 1024})
+    net, *_, loss, updater, schedule = make_dqn_parts(cfg, env.action_spec)
+    loss.load_state_dict(state["loss"])
+    saved, _ = load_policy(policy)
+    for (n1, p1), (n2, p2) in zip(net.state_dict().items(), saved.state_dict().items(), strict=True):
+        assert n1 == n2 and torch.equal(p1, p2)
+    assert int(net.drop.seen) == 24
+    # resume to 40 decisions: counters continue from where they were
+    cfg.checkpoint.resume = True
+    train_dqn(_small(cfg, 40), run)
+    after = torch.load(run / "checkpoint.pt", weights_only=False)
+    assert after["frames"] == 40 and after["updates"] > state["updates"]
+    seen = [v for k, v in after["loss"].items() if k.endswith("drop.seen") and "target" not in k]
+    assert seen and all(int(v) == 40 for v in seen)
+
+
+@pytest.mark.timeout(300)
+def test_a_saved_policy_chooses_valid_actions(cfg):
+    policy = train_dqn(_small(cfg, 16), Path(cfg.run_dir))
+    planner = policy_planner(policy)
+    ex = Explorer(ExplorerConfig(track_step_metrics=False)).reset(9)
+    for _ in range(10):
+        if ex.done:
+            break
+        a = planner.choose(ex)
+        assert 0 <= a < len(ex.candidates())
+        ex.execute(a)
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(900)
+@pytest.mark.parametrize("experiment, extra", [
+    ("dqn_gcn", ["collector.total_frames=24", "algo.init_random_frames=8", "algo.batch_size=8"]),
+    ("a2c_ggnn", ["collector.total_frames=16", "collector.frames_per_batch=8"]),
+    ("supervised_gcn", ["collector.total_frames=12", "algo.epochs=2"]),
+])
+def test_training_cli_smoke(experiment, extra, tmp_path):
+    r = subprocess.run([sys.executable, "-m", "explore_rl.train", f"experiment={experiment}", f"run_dir={tmp_path}",
+                        "model.hidden=16", "env.max_nodes=256", "env.max_edges=1024", "logger.progress=false",
+                        "eval.interval=0", *extra], cwd=ROOT, capture_output=True, text=True, timeout=850)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert (tmp_path / "policy.pt").exists() and (tmp_path / "config.yaml").exists()
+    assert list(tmp_path.glob("tb/**/events.out.tfevents.*"))
+    load_policy(tmp_path / "policy.pt")
