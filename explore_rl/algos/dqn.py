@@ -64,10 +64,9 @@ def make_dqn_parts(cfg: DictConfig, action_spec):
 
 
 def mark_loop_closures_terminal(data) -> None:
-    """SPEC §7.1: a transition whose best frontier was not the nearest one does not bootstrap."""
-    lc = data["next", "loop_closure"]
-    data["next", "terminated"] = data["next", "terminated"] | lc
-    data["next", "done"] = data["next", "done"] | lc
+    """SPEC §7.1: a transition whose best frontier was not the nearest one does not bootstrap. Only
+    ``terminated`` is set (the TD target masks on it); ``done`` keeps marking real episode ends."""
+    data["next", "terminated"] = data["next", "terminated"] | data["next", "loop_closure"]
 
 
 def train_dqn(cfg: DictConfig, run_dir: Path) -> Path:

@@ -122,3 +122,28 @@ def plot_decision_times(rows: list[dict], path: str | os.PathLike) -> Path:
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
     return _save(fig, path)
+
+
+def plot_exploration_graph(ex: Explorer, chosen: int | None = None, ax=None):
+    """Draw the exploration graph at the explorer's current state: poses, landmarks and frontier nodes at
+    their estimated positions, its edges, and the chosen frontier in red. Returns the Axes."""
+    g = ex.graph()
+    s = ex.slam
+    pos = np.concatenate([s.landmarks.reshape(-1, 2), s.poses[:, :2], ex.candidates().positions.reshape(-1, 2)])
+    if ax is None:
+        _, ax = plt.subplots(figsize=(6, 6))
+    src, dst = g.edge_index
+    for a, b in zip(src[src < dst], dst[src < dst], strict=True):
+        ax.plot(*pos[[a, b]].T, "-", color="0.75", lw=0.6, zorder=1)
+    nl, nt = g.num_landmarks, g.num_poses
+    ax.scatter(*pos[nl:nl + nt - 1].T, s=8, color="0.5", label="past poses", zorder=2)
+    ax.scatter(*pos[:nl].T, s=50, color="tab:purple", marker="P", label="landmarks", zorder=3)
+    ax.scatter(*pos[nl + nt - 1], s=90, color="tab:orange", marker="D", label="current pose", zorder=4)
+    ax.scatter(*pos[nl + nt:].T, s=60, color="tab:blue", label="frontiers", zorder=3)
+    if chosen is not None:
+        ax.scatter(*pos[nl + nt + chosen], s=160, facecolors="none", edgecolors="red", linewidths=2.5,
+                   label="chosen frontier", zorder=5)
+    ax.set_aspect("equal")
+    ax.set_title(f"exploration graph: {g.num_nodes} nodes, {g.edge_index.shape[1] // 2} edges")
+    ax.legend(fontsize=8, loc="best")
+    return ax

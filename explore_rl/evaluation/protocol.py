@@ -124,6 +124,11 @@ def run_protocol(specs: list[TrialSpec], run_dir: Path, workers: int | None = No
                 write_json_atomic(trial_dir / f"{s.key}.json", run_trial(s))
                 bar.update(1)
         else:
+            # one BLAS/OpenMP thread per worker: the workers already fill the cores, and oversubscribed
+            # BLAS threads slow the small per-step linear algebra down several times (set before spawn,
+            # so each fresh worker interpreter reads it when it imports numpy)
+            for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
+                os.environ.setdefault(var, "1")
             with ProcessPoolExecutor(workers, mp_context=mp.get_context("spawn")) as pool:
                 futures = {pool.submit(run_trial, s): s for s in todo}
                 for f in as_completed(futures):

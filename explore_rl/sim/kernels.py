@@ -108,3 +108,29 @@ def fold_virtual_landmarks(info, poses, pose_cov, pose_ok, pair_pose, pair_cell,
             f = _ci(info[cl, 0], info[cl, 1], info[cl, 2], i00, i01, i11)
             info[cl, 0], info[cl, 1], info[cl, 2] = f[0], f[1], f[2]
     return info
+
+
+@njit(cache=True)
+def banded_cholesky_solve(cb, rhs):
+    """Solve A X = rhs for many right-hand sides at once, given A's lower banded Cholesky factor ``cb``
+    (``cb[d, j] = L[j+d, j]``). LAPACK's pbtrs loops over the columns; this sweeps all of them per row."""
+    b = cb.shape[0] - 1
+    n, k = rhs.shape
+    x = rhs.copy()
+    for i in range(n):  # L y = rhs
+        for j in range(max(0, i - b), i):
+            lij = cb[i - j, j]
+            for c in range(k):
+                x[i, c] -= lij * x[j, c]
+        inv = 1.0 / cb[0, i]
+        for c in range(k):
+            x[i, c] *= inv
+    for i in range(n - 1, -1, -1):  # Lᵀ x = y
+        for j in range(i + 1, min(n, i + b + 1)):
+            lji = cb[j - i, i]
+            for c in range(k):
+                x[i, c] -= lji * x[j, c]
+        inv = 1.0 / cb[0, i]
+        for c in range(k):
+            x[i, c] *= inv
+    return x

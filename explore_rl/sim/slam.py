@@ -7,30 +7,45 @@ local (body) frame for poses, [x, y, θ] order, as in the reference.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import gtsam
 import numpy as np
 import scipy.sparse as sp
 from gtsam.symbol_shorthand import L, X
-from scipy.linalg import cho_solve_banded, cholesky_banded
+from scipy.linalg import cholesky_banded
 
 from .config import ExplorerConfig
 from .geometry import compose, transform_from
-from .kernels import banded_inverse_band
+from .kernels import banded_cholesky_solve, banded_inverse_band
 from .world import Measurements
 
 POSE_BAND = 5  # a chain of 3×3 blocks is banded with half-bandwidth 5
 
 
-@dataclass
 class Marginals:
-    """Marginal covariances at the current estimate, plus what belief-space prediction needs."""
+    """Marginal covariances at the current estimate; the joint covariance of the active set (current
+    pose, landmarks) and its cross-covariance with every pose — what belief-space prediction needs —
+    are computed on first use only (per-step metrics need just the marginals)."""
 
-    pose_cov: np.ndarray  # (T, 3, 3)
-    landmark_cov: np.ndarray  # (L, 2, 2), landmarks in ascending key order
-    active_cov: np.ndarray  # (3 + 2L, 3 + 2L): joint covariance of (current pose, landmarks)
-    pose_active_cross: np.ndarray  # (T, 3, 3 + 2L): Cov(pose_i, active set)
+    def __init__(self, pose_cov: np.ndarray, landmark_cov: np.ndarray, cross_fn):
+        self.pose_cov = pose_cov  # (T, 3, 3)
+        self.landmark_cov = landmark_cov  # (L, 2, 2), landmarks in ascending key order
+        self._cross_fn, self._cross = cross_fn, None
+
+    def _ensure(self) -> tuple[np.ndarray, np.ndarray]:
+        if self._cross is None:
+            self._cross = self._cross_fn()
+            self._cross_fn = None
+        return self._cross
+
+    @property
+    def active_cov(self) -> np.ndarray:
+        """(3 + 2L, 3 + 2L): joint covariance of (current pose, landmarks)."""
+        return self._ensure()[0]
+
+    @property
+    def pose_active_cross(self) -> np.ndarray:
+        """(T, 3, 3 + 2L): Cov(pose_i, (current pose, landmarks))."""
+        return self._ensure()[1]
 
 
 class Slam:
@@ -183,28 +198,32 @@ class Slam:
                 pose_cov[:, r, c] = pose_cov[:, c, r] = zb[c - r, idx + r]
         e_t = np.zeros((n3, 3))
         e_t[n3 - 3:, :] = np.eye(3)
-        ainv_et = cho_solve_banded((cb, True), e_t)  # A⁻¹ columns of the current pose
         if nl == 0:
-            cross = ainv_et.reshape(t, 3, 3)
-            self._marginals = Marginals(pose_cov, np.zeros((0, 2, 2)), cross[-1].copy(), cross)
+            def cross_no_landmarks():
+                c = banded_cholesky_solve(cb, e_t).reshape(t, 3, 3)  # A⁻¹ columns of the current pose
+                return c[-1].copy(), c
+
+            self._marginals = Marginals(pose_cov, np.zeros((0, 2, 2)), cross_no_landmarks)
             return self._marginals
-        b = lam[:n3, n3:].toarray()
+        b = lam[:n3, n3:].tocsc()
         c = lam[n3:, n3:].toarray()
-        xm = cho_solve_banded((cb, True), b)  # A⁻¹B
-        s_ll = np.linalg.inv(c - b.T @ xm)
+        xm = banded_cholesky_solve(cb, b.toarray())  # A⁻¹B
+        s_ll = np.linalg.inv(c - np.asarray(b.T @ xm))
         s_ll = 0.5 * (s_ll + s_ll.T)
         w = (xm @ np.linalg.cholesky(s_ll)).reshape(t, 3, nl)
         pose_cov += np.einsum("tak,tbk->tab", w, w)
         landmark_cov = np.stack([s_ll[2 * i:2 * i + 2, 2 * i:2 * i + 2] for i in range(nl // 2)])
-        # Cov(pose_i, x_t) and Cov(pose_i, landmarks), for belief-space prediction
-        xs = xm @ s_ll  # (3T, 2L)
-        xt = xm[n3 - 3:, :]  # (3, 2L)
-        cov_px = ainv_et + xs @ xt.T
-        cov_pl = -xs
-        cross = np.concatenate([cov_px, cov_pl], axis=1).reshape(t, 3, 3 + nl)
-        active = np.empty((3 + nl, 3 + nl))
-        active[:3, :] = cross[-1]
-        active[3:, :3] = cov_pl[n3 - 3:, :].T
-        active[3:, 3:] = s_ll
-        self._marginals = Marginals(pose_cov, landmark_cov, active, cross)
+
+        def cross():  # Cov(pose_i, x_t) and Cov(pose_i, landmarks)
+            xs = xm @ s_ll  # (3T, 2L)
+            cov_px = banded_cholesky_solve(cb, e_t) + xs @ xm[n3 - 3:, :].T
+            cov_pl = -xs
+            both = np.concatenate([cov_px, cov_pl], axis=1).reshape(t, 3, 3 + nl)
+            active = np.empty((3 + nl, 3 + nl))
+            active[:3, :] = both[-1]
+            active[3:, :3] = cov_pl[n3 - 3:, :].T
+            active[3:, 3:] = s_ll
+            return active, both
+
+        self._marginals = Marginals(pose_cov, landmark_cov, cross)
         return self._marginals

@@ -84,6 +84,7 @@ def test_terminal_transitions_do_not_bootstrap_and_loop_closure_switch(cfg):
     c["next", "terminated"][:] = False
     mark_loop_closures_terminal(c)
     assert c["next", "terminated"][:2].all() and not c["next", "terminated"][2:].any()
+    assert torch.equal(c["next", "done"], batch["next", "done"])  # episode ends are not faked
 
 
 def test_mc_dropout_target_copy_never_drops(cfg):
