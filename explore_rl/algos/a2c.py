@@ -9,7 +9,6 @@ from pathlib import Path
 import torch
 from omegaconf import DictConfig
 from tensordict.nn import TensorDictModule
-from torchrl.collectors import Collector, MultiSyncCollector
 from torchrl.modules import MaskedCategorical, ProbabilisticActor, ValueOperator
 from torchrl.objectives import A2CLoss
 from torchrl.objectives.value import GAE
@@ -17,16 +16,17 @@ from torchrl.objectives.value import GAE
 from explore_rl.models import GRAPH_KEYS, POLICY_KEYS, FrontierNet, MCDropout, ValueNet
 
 from .common import (
+    PeriodicTasks,
     TrainingMonitor,
     env_factory,
-    evaluate_policy,
+    make_collector,
     model_config,
     rng_state,
     save_checkpoint,
     seed_everything,
     set_rng_state,
 )
-from .policy import graph_scorer, save_policy
+from .policy import save_policy
 
 
 def make_a2c_parts(cfg: DictConfig, action_spec):
@@ -66,8 +66,7 @@ def train_a2c(cfg: DictConfig, run_dir: Path) -> Path:
         frames, updates, episodes = state["frames"], state["updates"], state["episodes"]
         set_rng_state(state["rng"])
         print(f"resumed from {ckpt_path} at {frames} decisions, {updates} updates")
-    total, fpb = cfg.collector.total_frames, cfg.collector.frames_per_batch
-    monitor = TrainingMonitor(cfg, run_dir, total, frames)
+    monitor = TrainingMonitor(cfg, run_dir, cfg.collector.total_frames, frames)
     monitor.episodes = episodes
     if frames == 0:
         monitor.log_hparams()
@@ -77,14 +76,9 @@ def train_a2c(cfg: DictConfig, run_dir: Path) -> Path:
                                     "updates": updates, "episodes": monitor.episodes, "rng": rng_state(),
                                     "config": dict(cfg)})
 
-    remaining = max(0, total - frames)
-    last_ckpt, last_eval = frames, frames
-    if remaining > 0:
-        remaining = ((remaining + fpb - 1) // fpb) * fpb
-        kwargs = dict(frames_per_batch=fpb, total_frames=remaining, auto_register_policy_transforms=False)
-        collector = MultiSyncCollector([factory] * cfg.collector.workers, actor, **kwargs) \
-            if cfg.collector.workers > 1 else Collector(factory, actor, **kwargs)
-        collector.set_seed(cfg.seed + frames)
+    periodic = PeriodicTasks(cfg, frames, checkpoint, net, monitor)
+    collector = make_collector(cfg, factory, actor, frames)
+    if collector is not None:
         try:
             for data in collector:
                 with torch.no_grad():
@@ -106,13 +100,7 @@ def train_a2c(cfg: DictConfig, run_dir: Path) -> Path:
                          "train/loss_critic": out["loss_critic"].item(),
                          "train/entropy": out["entropy"].mean().item() if "entropy" in out.keys() else float("nan")}
                 monitor.observe(flat, frames, extra)
-                if frames - last_ckpt >= cfg.checkpoint.interval:
-                    checkpoint()
-                    last_ckpt = frames
-                if cfg.eval.interval and frames - last_eval >= cfg.eval.interval:
-                    last_eval = frames
-                    for k, v in evaluate_policy(graph_scorer(net), cfg).items():
-                        monitor.logger.log_scalar(k, v, step=frames)
+                periodic(frames)
         finally:
             collector.shutdown()
     checkpoint()

@@ -150,3 +150,41 @@ def evaluate_policy(score, cfg: DictConfig) -> dict:
         finals.append(m)
     return {f"eval/{k}": float(np.mean([f[k] for f in finals]))
             for k in ("landmark_error", "max_localisation_uncertainty", "explored", "distance", "step", "success")}
+
+
+def make_collector(cfg: DictConfig, factory, policy, frames_done: int):
+    """A ``Collector`` (``collector.workers`` = 1) or ``MultiSyncCollector`` for the remaining decisions
+    (rounded up to whole batches), seeded from (seed, decisions done) so a resumed run sees fresh worlds."""
+    from torchrl.collectors import Collector, MultiSyncCollector
+
+    fpb = cfg.collector.frames_per_batch
+    remaining = max(0, cfg.collector.total_frames - frames_done)
+    if remaining == 0:
+        return None
+    kwargs = dict(frames_per_batch=fpb, total_frames=((remaining + fpb - 1) // fpb) * fpb,
+                  auto_register_policy_transforms=False)
+    if cfg.collector.workers > 1:
+        collector = MultiSyncCollector([factory] * cfg.collector.workers, policy, **kwargs)
+    else:
+        collector = Collector(factory, policy, **kwargs)
+    collector.set_seed(cfg.seed + frames_done)
+    return collector
+
+
+class PeriodicTasks:
+    """Checkpoint every ``checkpoint.interval`` decisions, evaluate greedily every ``eval.interval``."""
+
+    def __init__(self, cfg: DictConfig, frames: int, checkpoint, net, monitor: TrainingMonitor):
+        self.cfg, self.checkpoint, self.net, self.monitor = cfg, checkpoint, net, monitor
+        self.last_ckpt = self.last_eval = frames
+
+    def __call__(self, frames: int) -> None:
+        if frames - self.last_ckpt >= self.cfg.checkpoint.interval:
+            self.checkpoint()
+            self.last_ckpt = frames
+        if self.cfg.eval.interval and frames - self.last_eval >= self.cfg.eval.interval:
+            self.last_eval = frames
+            from .policy import graph_scorer
+
+            for k, v in evaluate_policy(graph_scorer(self.net), self.cfg).items():
+                self.monitor.logger.log_scalar(k, v, step=frames)

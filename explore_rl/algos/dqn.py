@@ -9,7 +9,6 @@ from pathlib import Path
 import torch
 from omegaconf import DictConfig
 from tensordict.nn import TensorDictModule, TensorDictSequential
-from torchrl.collectors import Collector, MultiSyncCollector
 from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 from torchrl.envs.utils import ExplorationType
 from torchrl.modules import EGreedyModule, QValueModule
@@ -18,16 +17,17 @@ from torchrl.objectives import DQNLoss, HardUpdate, SoftUpdate
 from explore_rl.models import POLICY_KEYS, FrontierNet, MCDropout
 
 from .common import (
+    PeriodicTasks,
     TrainingMonitor,
     env_factory,
-    evaluate_policy,
+    make_collector,
     model_config,
     rng_state,
     save_checkpoint,
     seed_everything,
     set_rng_state,
 )
-from .policy import graph_scorer, save_policy
+from .policy import save_policy
 
 
 def make_dqn_parts(cfg: DictConfig, action_spec):
@@ -92,10 +92,7 @@ def train_dqn(cfg: DictConfig, run_dir: Path) -> Path:
         if state.get("buffer") is not None:
             rb.extend(state["buffer"])
         print(f"resumed from {ckpt_path} at {frames} decisions, {updates} updates")
-    total = cfg.collector.total_frames
-    fpb = cfg.collector.frames_per_batch
-    remaining = max(0, total - frames)
-    monitor = TrainingMonitor(cfg, run_dir, total, frames)
+    monitor = TrainingMonitor(cfg, run_dir, cfg.collector.total_frames, frames)
     monitor.episodes = episodes
     if frames == 0:
         monitor.log_hparams()
@@ -108,15 +105,9 @@ def train_dqn(cfg: DictConfig, run_dir: Path) -> Path:
             state["egreedy"] = schedule.state_dict()
         save_checkpoint(path, state)
 
-    last_ckpt, last_eval = frames, frames
-    if remaining > 0:
-        remaining = ((remaining + fpb - 1) // fpb) * fpb
-        kwargs = dict(frames_per_batch=fpb, total_frames=remaining, auto_register_policy_transforms=False)
-        if cfg.collector.workers > 1:
-            collector = MultiSyncCollector([factory] * cfg.collector.workers, explore, **kwargs)
-        else:
-            collector = Collector(factory, explore, **kwargs)
-        collector.set_seed(cfg.seed + frames)  # a resumed run continues on fresh, reproducible worlds
+    periodic = PeriodicTasks(cfg, frames, checkpoint, net, monitor)
+    collector = make_collector(cfg, factory, explore, frames)
+    if collector is not None:
         try:
             for data in collector:
                 data = data.reshape(-1)
@@ -142,13 +133,7 @@ def train_dqn(cfg: DictConfig, run_dir: Path) -> Path:
                         if "chosen_action_value" in data.keys() else float("nan")
                 collector.update_policy_weights_()
                 monitor.observe(data, frames, extra)
-                if frames - last_ckpt >= cfg.checkpoint.interval:
-                    checkpoint()
-                    last_ckpt = frames
-                if cfg.eval.interval and frames - last_eval >= cfg.eval.interval:
-                    last_eval = frames
-                    for k, v in evaluate_policy(graph_scorer(net), cfg).items():
-                        monitor.logger.log_scalar(k, v, step=frames)
+                periodic(frames)
         finally:
             collector.shutdown()
     checkpoint()
