@@ -35,8 +35,39 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
     else:
         from explore_rl.algos.supervised import train_supervised as run
     path = run(cfg, run_dir)
-    print(f"policy: {path} ({time.perf_counter() - t0:.0f} s)")
+    wall = time.perf_counter() - t0
+    annotate_policy(path, {"wall_s": round(wall, 1), "commit": git_commit(), "experiment_config": "config.yaml"})
+    print(f"policy: {path} ({wall:.0f} s)")
     return path
+
+
+def git_commit() -> str:
+    """The repository's HEAD commit (with '-dirty' when there are uncommitted changes), or 'unknown'."""
+    import subprocess
+
+    root = Path(CONF_DIR).parent
+    try:
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, timeout=10)
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
+                               capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.TimeoutExpired):
+        return "unknown"
+    if head.returncode != 0:
+        return "unknown"
+    return head.stdout.strip() + ("-dirty" if dirty.stdout.strip() else "")
+
+
+def annotate_policy(path: Path, extra: dict) -> None:
+    """Add entries to a saved policy's meta (rewritten atomically)."""
+    import os
+
+    import torch
+
+    blob = torch.load(path, map_location="cpu", weights_only=False)
+    blob["meta"].update(extra)
+    tmp = path.with_name(path.name + ".tmp")
+    torch.save(blob, tmp)
+    os.replace(tmp, path)
 
 
 @hydra.main(config_path=CONF_DIR, config_name="train", version_base="1.3")
