@@ -10,7 +10,6 @@ import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
-from explore_rl.algos.policy import load_policy
 from explore_rl.planners import PLANNERS, make_planner
 from explore_rl.sim.config import ConfigError
 
@@ -40,6 +39,8 @@ def trial_specs(cfg: DictConfig) -> list[TrialSpec]:
     horizon = horizon_for(size, cfg.env.horizon)
     options = OmegaConf.to_container(cfg.planner_options, resolve=True)
     if cfg.planner == "policy":
+        from explore_rl.algos.policy import load_policy  # torch is imported only for policies
+
         options = {"checkpoint": str(Path(cfg.checkpoint).resolve())}
         try:
             load_policy(options["checkpoint"])
