@@ -1,8 +1,12 @@
 # @package _global_
-# A2C + gcn, CPU budget.
+# A2C + gcn, CPU budget (normalised inputs; 40-decision rollouts as the reference).
 defaults:
   - override /algo: a2c
   - override /model: gcn
-collector: {total_frames: 60000, frames_per_batch: 40}
+model: {hidden: 64, layers: 2, normalise_features: true, edge_weight: inverse}
+collector: {total_frames: 30000, frames_per_batch: 40}
+algo: {value_estimator: gae, gae_lambda: 0.95, entropy_coeff: 0.01, critic_coeff: 0.5}
 exploration: {p_init: 0.0, p_end: 0.0}
 optim: {lr: 3.0e-4}
+eval: {interval: 5000}
+checkpoint: {interval: 2000}
