@@ -1,10 +1,10 @@
 # @package _global_
-# A2C + GG-NN, CPU budget (normalised inputs; 40-decision rollouts as the reference).
+# A2C + GG-NN, CPU budget (normalised inputs; 10-decision rollouts: 4x the updates of the reference per decision).
 defaults:
   - override /algo: a2c
   - override /model: ggnn
 model: {hidden: 64, layers: 3, normalise_features: true, edge_weight: inverse}
-collector: {total_frames: 30000, frames_per_batch: 40}
+collector: {total_frames: 30000, frames_per_batch: 10}
 algo: {value_estimator: gae, gae_lambda: 0.95, entropy_coeff: 0.01, critic_coeff: 0.5}
 exploration: {p_init: 0.0, p_end: 0.0}
 optim: {lr: 3.0e-4}

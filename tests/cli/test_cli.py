@@ -51,3 +51,15 @@ def test_evaluate_bad_arguments_fail_at_once(arg, field, tmp_path):
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and field in lines[0]
     assert not (tmp_path / "trials").exists()
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(600)
+def test_demo_main_job_baselines_only(tmp_path):
+    r = _run(["explore_rl.cli.demo", "--trials", "1", "--workers", "1", "--out", str(tmp_path), "--policies"])
+    assert r.returncode == 0, r.stderr[-2000:]
+    md = (tmp_path / "summary.md").read_text()
+    for m in ("nearest_frontier", "random", "em", "oracle_greedy"):
+        assert f"| {m} | 1 |" in md
+    bad = _run(["explore_rl.cli.demo", "--policies", str(tmp_path / "missing.pt")], timeout=120)
+    assert bad.returncode == 2 and "does not exist" in bad.stderr
