@@ -42,17 +42,15 @@ class EMPlanner:
         pred = BeliefPredictor(ex.cfg, ex.slam.poses, ex.slam.landmarks, ex.slam.landmark_keys, ex.marginals())
         past = ex.maps.visibility(ex.slam.poses)
         t = ex.slam.num_poses
-        r = ex.cfg.reward
         keep = ex.prob > self.unknown_above if self.uncertainty_cells == "unknown" else slice(None)
-        f_known = float((ex.prob < r.occupancy_threshold).mean())
-        w_d = r.distance_weight0 - (r.distance_weight0 - r.distance_weight1) * f_known
+        w_d = ex.maps.distance_weight(ex.prob)
         out = np.empty(len(cands))
         for i in range(len(cands)):
             plan = ex.plan(i)
             b = pred.predict(plan, truth=None)
             vis = ex.maps.visibility(b.poses[t:], first_index=t, base=past)
             _, traces = ex.maps.build(b.poses, b.pose_cov, b.landmarks, vis)
-            out[i] = traces[keep].sum() + w_d * path_cost(plan, r.angle_weight)
+            out[i] = traces[keep].sum() + w_d * path_cost(plan, ex.cfg.reward.angle_weight)
         return out
 
     def choose(self, explorer: Explorer) -> int:

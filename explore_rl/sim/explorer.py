@@ -91,6 +91,7 @@ class Explorer:
 
     @property
     def explored_enough(self) -> bool:
+        """The explored fraction of the inner map exceeds ``explored_fraction``."""
         return self.explored > self.cfg.explored_fraction
 
     @property
@@ -107,6 +108,7 @@ class Explorer:
 
     @property
     def done(self) -> bool:
+        """Terminated or truncated."""
         return self.terminated or self.truncated
 
     # ------------------------------------------------------------------ decision point

@@ -48,9 +48,12 @@ class MapContext:
         info = virtual_map_information(self.cfg, self.grid.size, poses, pose_cov, vis, self.centres)
         return prob, covariance_traces(info)
 
-    def utility(self, prob: np.ndarray, traces: np.ndarray, distance: float) -> float:
-        """Σ tr(Σ_vl) over all cells + w_d·distance, w_d decaying from w0 to w1 with the known-free share."""
+    def distance_weight(self, prob: np.ndarray) -> float:
+        """w_d, decaying from w0 to w1 with the share of known-free cells (padding included)."""
         r = self.cfg.reward
         f_known = float((prob < r.occupancy_threshold).mean())
-        w_d = r.distance_weight0 - (r.distance_weight0 - r.distance_weight1) * f_known
-        return float(traces.sum()) + w_d * distance
+        return r.distance_weight0 - (r.distance_weight0 - r.distance_weight1) * f_known
+
+    def utility(self, prob: np.ndarray, traces: np.ndarray, distance: float) -> float:
+        """Σ tr(Σ_vl) over all cells + w_d·distance."""
+        return float(traces.sum()) + self.distance_weight(prob) * distance
