@@ -23,7 +23,7 @@ def model_card(name: str, meta: dict, config_text: str, eval_rows: list[dict]) -
              f"- algorithm: `{meta.get('algo')}`; decisions trained: {meta.get('decisions')}; "
              f"updates: {meta.get('updates', '–')}; episodes: {meta.get('episodes', '–')}",
              f"- wall time: {meta.get('wall_s', 'unknown')} s on this project's CPU machine (2 cores, no GPU)",
-             f"- commit: `{meta.get('commit', 'unknown')}`",
+             f"- commit: `{meta.get('commit', 'unknown')}`" + (f"; {meta['note']}" if meta.get("note") else ""),
              f"- load: `explore_rl.algos.policy.load_policy('policies/{name}/policy.pt')`; evaluate: "
              f"`python -m explore_rl.evaluate planner=policy checkpoint=policies/{name}/policy.pt name={name}`",
              ""]

@@ -5,13 +5,10 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-import matplotlib
+import matplotlib.pyplot as plt  # the backend is matplotlib's choice: Agg when headless, inline in notebooks
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from explore_rl.sim.explorer import Explorer  # noqa: E402
+from explore_rl.sim.explorer import Explorer
 
 
 def plot_episode_map(ex: Explorer, path: str | os.PathLike, title: str | None = None) -> Path:
