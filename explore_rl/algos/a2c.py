@@ -21,10 +21,10 @@ from .common import (
     env_factory,
     make_collector,
     model_config,
+    resume_state,
     rng_state,
     save_checkpoint,
     seed_everything,
-    set_rng_state,
 )
 from .policy import save_policy
 
@@ -59,13 +59,9 @@ def train_a2c(cfg: DictConfig, run_dir: Path) -> Path:
     optim = torch.optim.Adam(loss.parameters(), lr=cfg.optim.lr)
     ckpt_path = run_dir / "checkpoint.pt"
     frames, updates, episodes = 0, 0, 0
-    if cfg.checkpoint.resume and ckpt_path.exists():
-        state = torch.load(ckpt_path, map_location="cpu", weights_only=False)
-        loss.load_state_dict(state["loss"])
-        optim.load_state_dict(state["optim"])
+    state = resume_state(cfg, ckpt_path, loss, optim)
+    if state is not None:
         frames, updates, episodes = state["frames"], state["updates"], state["episodes"]
-        set_rng_state(state["rng"])
-        print(f"resumed from {ckpt_path} at {frames} decisions, {updates} updates")
     monitor = TrainingMonitor(cfg, run_dir, cfg.collector.total_frames, frames)
     monitor.episodes = episodes
     if frames == 0:

@@ -118,6 +118,19 @@ def save_checkpoint(path: Path, state: dict) -> None:
     os.replace(tmp, path)
 
 
+def resume_state(cfg: DictConfig, path: Path, loss, optim) -> dict | None:
+    """With ``checkpoint.resume`` and a checkpoint at ``path``: restore the loss (networks, target,
+    schedule buffers), the optimiser and the RNG states, and return the checkpoint (counters, extras)."""
+    if not (cfg.checkpoint.resume and path.exists()):
+        return None
+    state = torch.load(path, map_location="cpu", weights_only=False)
+    loss.load_state_dict(state["loss"])
+    optim.load_state_dict(state["optim"])
+    set_rng_state(state["rng"])
+    print(f"resumed from {path} at {state['frames']} decisions, {state['updates']} updates")
+    return state
+
+
 def rng_state() -> dict:
     """RNG states of the training process."""
     return {"torch": torch.get_rng_state(), "python": random.getstate(), "numpy": np.random.get_state()}
