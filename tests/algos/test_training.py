@@ -73,3 +73,18 @@ def test_training_cli_smoke(experiment, extra, tmp_path):
     assert (tmp_path / "policy.pt").exists() and (tmp_path / "config.yaml").exists()
     assert list(tmp_path.glob("tb/**/events.out.tfevents.*"))
     load_policy(tmp_path / "policy.pt")
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(900)
+def test_parallel_multirun_over_algorithms(tmp_path):
+    args = ["-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", "experiment=dqn_gcn,supervised_gcn",
+            f"hydra.sweep.dir={tmp_path}", "collector.total_frames=16", "algo.init_random_frames=8",
+            "algo.batch_size=8", "algo.epochs=1", "model.hidden=16", "env.max_nodes=256", "env.max_edges=1024",
+            "eval.interval=0", "logger.progress=false"]
+    r = subprocess.run([sys.executable, "-m", "explore_rl.train", *args], cwd=ROOT, capture_output=True, text=True,
+                       timeout=850)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "Joblib.Parallel(n_jobs=2" in r.stdout + r.stderr
+    for name in ("dqn_gcn_seed0", "supervised_gcn_seed0"):
+        load_policy(tmp_path / name / "policy.pt")
