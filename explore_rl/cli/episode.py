@@ -4,18 +4,16 @@ the final metrics, save the map and metric curves as PNG (in the Hydra run direc
 from __future__ import annotations
 
 import json
-import sys
 import time
 from pathlib import Path
 
 import hydra
-from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
 from explore_rl.sim.config import ConfigError, ExplorerConfig
 from explore_rl.sim.explorer import Explorer
 
-from . import CONF_DIR
+from . import CONF_DIR, run_job
 
 
 def run_episode(cfg: DictConfig, out_dir: Path) -> dict:
@@ -54,11 +52,7 @@ def run_episode(cfg: DictConfig, out_dir: Path) -> dict:
 
 @hydra.main(config_path=f"{CONF_DIR}/tools", config_name="episode", version_base="1.3")
 def _main(cfg: DictConfig) -> None:
-    try:
-        run_episode(cfg, Path(HydraConfig.get().runtime.output_dir))
-    except ConfigError as e:
-        print(f"error: {e}", file=sys.stderr)
-        sys.exit(2)
+    run_job(run_episode, cfg)
 
 
 def main() -> None:

@@ -3,11 +3,9 @@ write the run's report into its run directory."""
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import hydra
-from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
 from explore_rl.planners import PLANNERS, make_planner
@@ -15,7 +13,7 @@ from explore_rl.sim.config import ConfigError
 
 from ..evaluation.protocol import TrialSpec, explorer_config, horizon_for, run_protocol, write_json_atomic
 from ..evaluation.report import build_report
-from . import CONF_DIR
+from . import CONF_DIR, run_job
 
 
 def trial_specs(cfg: DictConfig) -> list[TrialSpec]:
@@ -75,11 +73,7 @@ def evaluate(cfg: DictConfig, run_dir: Path) -> dict:
 
 @hydra.main(config_path=f"{CONF_DIR}/tools", config_name="evaluate", version_base="1.3")
 def _main(cfg: DictConfig) -> None:
-    try:
-        evaluate(cfg, Path(HydraConfig.get().runtime.output_dir))
-    except ConfigError as e:
-        print(f"error: {e}", file=sys.stderr)
-        sys.exit(2)
+    run_job(evaluate, cfg)
 
 
 def main() -> None:

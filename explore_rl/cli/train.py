@@ -2,18 +2,16 @@
 
 from __future__ import annotations
 
-import sys
 import time
 from pathlib import Path
 
 import hydra
-from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
 from explore_rl.algos.config import register_configs
 from explore_rl.sim.config import ConfigError
 
-from . import CONF_DIR
+from . import CONF_DIR, run_job
 
 register_configs()
 ALGOS = ("dqn", "a2c", "supervised")
@@ -72,11 +70,7 @@ def annotate_policy(path: Path, extra: dict) -> None:
 
 @hydra.main(config_path=CONF_DIR, config_name="train", version_base="1.3")
 def _main(cfg: DictConfig) -> None:
-    try:
-        train(cfg, Path(HydraConfig.get().runtime.output_dir))
-    except (ConfigError, ValueError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        sys.exit(2)
+    run_job(train, cfg, (ValueError,))
 
 
 def main() -> None:
