@@ -48,7 +48,7 @@ def make_a2c_parts(cfg: DictConfig, action_spec):
     return net, actor, critic, advantage, loss
 
 
-def train_a2c(cfg: DictConfig, run_dir: Path) -> Path:
+def train_a2c(cfg: DictConfig, run_dir: Path, on_eval=None) -> Path:
     """The A2C loop: collect ``frames_per_batch`` decisions, advantages, one update; returns the policy file."""
     seed_everything(cfg.seed)
     torch.set_num_threads(1)
@@ -72,7 +72,7 @@ def train_a2c(cfg: DictConfig, run_dir: Path) -> Path:
                                     "updates": updates, "episodes": monitor.episodes, "rng": rng_state(),
                                     "config": dict(cfg)})
 
-    periodic = PeriodicTasks(cfg, frames, checkpoint, net, monitor)
+    periodic = PeriodicTasks(cfg, frames, checkpoint, net, monitor, on_eval)
     collector = make_collector(cfg, factory, actor, frames)
     if collector is not None:
         try:

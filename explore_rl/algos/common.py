@@ -143,8 +143,9 @@ def set_rng_state(s: dict) -> None:
     np.random.set_state(s["numpy"])
 
 
-def evaluate_policy(score, cfg: DictConfig) -> dict:
-    """Greedy episodes of a scorer on the fixed ``eval.seeds`` (nearest to the test protocol)."""
+def evaluate_policy(score, cfg: DictConfig, keep_first: bool = False):
+    """Greedy episodes of a scorer on the fixed ``eval.seeds`` (nearest to the test protocol); the mean
+    final metrics, and with ``keep_first`` also the first episode's ``Explorer`` (for a map image)."""
     from explore_rl.planners import PolicyPlanner
     from explore_rl.sim.config import ExplorerConfig
     from explore_rl.sim.explorer import Explorer
@@ -153,7 +154,7 @@ def evaluate_policy(score, cfg: DictConfig) -> dict:
     explorer.setdefault("reward", {})["mode"] = "none"
     explorer["track_step_metrics"] = False
     planner = PolicyPlanner(score)
-    finals = []
+    finals, first = [], None
     for seed in cfg.eval.seeds:
         ex = Explorer(ExplorerConfig.from_dict(explorer)).reset(int(seed))
         while not ex.done:
@@ -161,8 +162,10 @@ def evaluate_policy(score, cfg: DictConfig) -> dict:
         m = ex.metrics()
         m["success"] = float(ex.explored_enough)
         finals.append(m)
-    return {f"eval/{k}": float(np.mean([f[k] for f in finals]))
-            for k in ("landmark_error", "max_localisation_uncertainty", "explored", "distance", "step", "success")}
+        first = first or ex
+    means = {f"eval/{k}": float(np.mean([f[k] for f in finals]))
+             for k in ("landmark_error", "max_localisation_uncertainty", "explored", "distance", "step", "success")}
+    return (means, first) if keep_first else means
 
 
 def make_collector(cfg: DictConfig, factory, policy, frames_done: int):
@@ -185,10 +188,12 @@ def make_collector(cfg: DictConfig, factory, policy, frames_done: int):
 
 
 class PeriodicTasks:
-    """Checkpoint every ``checkpoint.interval`` decisions, evaluate greedily every ``eval.interval``."""
+    """Checkpoint every ``checkpoint.interval`` decisions; every ``eval.interval`` decisions evaluate
+    greedily on the fixed seeds and hand the first seed's final ``Explorer`` to ``on_eval(explorer, logger,
+    decisions)`` (the CLI logs its map image; plotting lives in a later layer)."""
 
-    def __init__(self, cfg: DictConfig, frames: int, checkpoint, net, monitor: TrainingMonitor):
-        self.cfg, self.checkpoint, self.net, self.monitor = cfg, checkpoint, net, monitor
+    def __init__(self, cfg: DictConfig, frames: int, checkpoint, net, monitor: TrainingMonitor, on_eval=None):
+        self.cfg, self.checkpoint, self.net, self.monitor, self.on_eval = cfg, checkpoint, net, monitor, on_eval
         self.last_ckpt = self.last_eval = frames
 
     def __call__(self, frames: int) -> None:
@@ -199,5 +204,8 @@ class PeriodicTasks:
             self.last_eval = frames
             from .policy import graph_scorer
 
-            for k, v in evaluate_policy(graph_scorer(self.net), self.cfg).items():
+            means, ex = evaluate_policy(graph_scorer(self.net), self.cfg, keep_first=True)
+            for k, v in means.items():
                 self.monitor.logger.log_scalar(k, v, step=frames)
+            if ex is not None and self.on_eval is not None:
+                self.on_eval(ex, self.monitor.logger, frames)

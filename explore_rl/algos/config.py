@@ -83,7 +83,6 @@ class OptimSchema:
 class LoggerSchema:
     log_interval: int = 100  # decisions
     avg_window: int = 1000  # decisions in the average-reward window (reference: 1000)
-    image_interval: int = 20  # episodes between map images
     progress: bool = True
 
 

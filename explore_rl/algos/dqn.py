@@ -69,7 +69,7 @@ def mark_loop_closures_terminal(data) -> None:
     data["next", "terminated"] = data["next", "terminated"] | data["next", "loop_closure"]
 
 
-def train_dqn(cfg: DictConfig, run_dir: Path) -> Path:
+def train_dqn(cfg: DictConfig, run_dir: Path, on_eval=None) -> Path:
     """The DQN loop, TorchRL sota style; returns the path of the final policy file."""
     seed_everything(cfg.seed)
     torch.set_num_threads(1)
@@ -101,7 +101,7 @@ def train_dqn(cfg: DictConfig, run_dir: Path) -> Path:
             state["egreedy"] = schedule.state_dict()
         save_checkpoint(path, state)
 
-    periodic = PeriodicTasks(cfg, frames, checkpoint, net, monitor)
+    periodic = PeriodicTasks(cfg, frames, checkpoint, net, monitor, on_eval)
     collector = make_collector(cfg, factory, explore, frames)
     if collector is not None:
         try:

@@ -55,7 +55,7 @@ def binary_frontier_loss(logits: torch.Tensor, mask: torch.Tensor, label: torch.
     return (per * mask).sum() / mask.sum().clamp_min(1)
 
 
-def train_supervised(cfg: DictConfig, run_dir: Path) -> Path:
+def train_supervised(cfg: DictConfig, run_dir: Path, on_eval=None) -> Path:
     """Collect EM labels, train for ``algo.epochs``, save the classifier as a policy."""
     seed_everything(cfg.seed)
     torch.set_num_threads(1)
@@ -86,8 +86,11 @@ def train_supervised(cfg: DictConfig, run_dir: Path) -> Path:
         monitor.bar.set_postfix(loss=f"{np.mean(losses):.4f}", acc=f"{correct / n:.3f}")
     monitor.close()
     if cfg.eval.interval:
-        for k, v in evaluate_policy(graph_scorer(net), cfg).items():
+        means, ex = evaluate_policy(graph_scorer(net), cfg, keep_first=True)
+        for k, v in means.items():
             monitor.logger.log_scalar(k, v, step=cfg.algo.epochs)
+        if on_eval is not None:
+            on_eval(ex, monitor.logger, cfg.algo.epochs)
     return save_policy(run_dir / "policy.pt", net, model_config(cfg),
                        {"algo": "supervised", "decisions": n, "epochs": cfg.algo.epochs,
                         "label_planner": cfg.algo.label_planner})

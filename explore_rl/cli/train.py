@@ -32,11 +32,18 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
         from explore_rl.algos.a2c import train_a2c as run
     else:
         from explore_rl.algos.supervised import train_supervised as run
-    path = run(cfg, run_dir)
+    path = run(cfg, run_dir, log_eval_map)
     wall = time.perf_counter() - t0
     annotate_policy(path, {"wall_s": round(wall, 1), "commit": git_commit(), "experiment_config": "config.yaml"})
     print(f"policy: {path} ({wall:.0f} s)")
     return path
+
+
+def log_eval_map(explorer, logger, decisions: int) -> None:
+    """TensorBoard image of a periodic evaluation episode's final map."""
+    from explore_rl.evaluation.plots import episode_map_figure
+
+    logger.experiment.add_figure("eval/map", episode_map_figure(explorer), global_step=decisions)
 
 
 def git_commit() -> str:

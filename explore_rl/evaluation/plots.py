@@ -12,8 +12,13 @@ from explore_rl.sim.explorer import Explorer
 
 
 def plot_episode_map(ex: Explorer, path: str | os.PathLike, title: str | None = None) -> Path:
-    """Save a PNG of the map: occupancy, virtual-landmark uncertainty, true/estimated trajectory and
-    landmarks, and the current candidates. Written to a temp file, then renamed."""
+    """Save a PNG of the map (``episode_map_figure``), written to a temp file, then renamed."""
+    return _save(episode_map_figure(ex, title), path)
+
+
+def episode_map_figure(ex: Explorer, title: str | None = None):
+    """The map as a figure: occupancy, virtual-landmark uncertainty, true/estimated trajectory and
+    landmarks, and the current candidates."""
     g = ex.maps.grid
     fig, axes = plt.subplots(1, 2, figsize=(12, 5.6), constrained_layout=True)
     extent = (g.min_xy, g.max_xy, g.min_xy, g.max_xy)
@@ -42,7 +47,7 @@ def plot_episode_map(ex: Explorer, path: str | os.PathLike, title: str | None = 
     m = ex.metrics()
     fig.suptitle(title or (f"seed {ex.seed}: {ex.steps} steps, explored {m['explored']:.0%}, landmark error "
                            f"{m['landmark_error']:.3f} m, max loc. unc. {m['max_localisation_uncertainty']:.3f}"))
-    return _save(fig, path)
+    return fig
 
 
 def plot_metric_curves(records: list[dict], path: str | os.PathLike) -> Path:

@@ -61,18 +61,29 @@ def test_a_saved_policy_chooses_valid_actions(cfg):
 @pytest.mark.slow
 @pytest.mark.timeout(900)
 @pytest.mark.parametrize("experiment, extra", [
-    ("dqn_gcn", ["collector.total_frames=24", "algo.init_random_frames=8", "algo.batch_size=8"]),
+    ("dqn_gcn", ["collector.total_frames=24", "algo.init_random_frames=8", "algo.batch_size=8", "eval.interval=16",
+                 "logger.log_interval=8", "eval.seeds=[5]"]),
     ("a2c_ggnn", ["collector.total_frames=16", "collector.frames_per_batch=8"]),
     ("supervised_gcn", ["collector.total_frames=12", "algo.epochs=2"]),
 ])
 def test_training_cli_smoke(experiment, extra, tmp_path):
     r = subprocess.run([sys.executable, "-m", "explore_rl.train", f"experiment={experiment}", f"run_dir={tmp_path}",
                         "model.hidden=16", "env.max_nodes=256", "env.max_edges=1024", "logger.progress=false",
-                        "eval.interval=0", *extra], cwd=ROOT, capture_output=True, text=True, timeout=850)
+                        *(["eval.interval=0"] if experiment != "dqn_gcn" else []), *extra], cwd=ROOT,
+                       capture_output=True, text=True, timeout=850)
     assert r.returncode == 0, r.stderr[-3000:]
     assert (tmp_path / "policy.pt").exists() and (tmp_path / "config.yaml").exists()
-    assert list(tmp_path.glob("tb/**/events.out.tfevents.*"))
-    load_policy(tmp_path / "policy.pt")
+    events = list(tmp_path.glob("tb/**/events.out.tfevents.*"))
+    assert events
+    meta = load_policy(tmp_path / "policy.pt")[1]
+    assert meta["wall_s"] > 0 and meta["commit"]
+    if experiment == "dqn_gcn":  # periodic evaluation logs scalars and the map image
+        from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+        ea = EventAccumulator(str(events[0]))
+        ea.Reload()
+        assert "eval/map" in ea.Tags()["images"] and "eval/landmark_error" in ea.Tags()["scalars"]
+        assert "train/avg_reward" in ea.Tags()["scalars"]
 
 
 @pytest.mark.slow
