@@ -63,3 +63,12 @@ def test_demo_main_job_baselines_only(tmp_path):
         assert f"| {m} | 1 |" in md
     bad = _run(["explore_rl.cli.demo", "--policies", str(tmp_path / "missing.pt")], timeout=120)
     assert bad.returncode == 2 and "does not exist" in bad.stderr
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(300)
+@pytest.mark.parametrize("script", ["explore-rl-report", "explore-rl-bench", "explore-rl-demo", "explore-rl-ship"])
+def test_console_scripts_are_installed(script):
+    exe = Path(sys.executable).parent / script
+    r = subprocess.run([str(exe), "--help"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and "usage" in r.stdout
