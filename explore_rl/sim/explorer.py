@@ -33,6 +33,14 @@ class _Decision:
     rewards: CandidateRewards | None = None
 
 
+def advance(world: World, slam: Slam, odom: np.ndarray) -> None:
+    """One low-level step on a world and its SLAM: true motion, odometry factor, scan, iSAM2 update."""
+    world.move(odom)
+    slam.add_odometry(odom)
+    slam.add_measurements(world.measure())
+    slam.update()
+
+
 class Explorer:
     """Owns one episode. ``reset(seed)``, then repeatedly ``candidates()`` / ``graph()`` /
     ``candidate_rewards()`` and ``execute(i)`` until ``done``."""
@@ -73,10 +81,7 @@ class Explorer:
         """One low-level step: true motion, odometry factor, scan, iSAM2 update, map update."""
         before = self.world.pose[:2].copy()
         with phase("slam_update"):
-            self.world.move(odom)
-            self.slam.add_odometry(odom)
-            self.slam.add_measurements(self.world.measure())
-            self.slam.update()
+            advance(self.world, self.slam, odom)
         self.distance += float(np.hypot(*(self.world.pose[:2] - before)))
         self.steps += 1
         self._refresh()
@@ -199,14 +204,17 @@ class Explorer:
         return np.array([u0 - self.maps.utility(prob, tr, path_cost(p, aw))
                          for (prob, tr), p in zip(after, plans, strict=True)])
 
-    def _simulate(self, plan: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Run ``plan`` on copies of the true world (noise streams copied) and of SLAM, re-solved."""
+    def simulated_slam(self, plan: np.ndarray) -> Slam:
+        """SLAM after running ``plan`` on copies of the true world (noise streams copied) and of SLAM,
+        re-solved (the faithful ``simulate`` reward; ground truth). The episode itself is untouched."""
         world, slam = self.world.copy(), self.slam.copy_resolved()
         for odom in plan:
-            world.move(odom)
-            slam.add_odometry(odom)
-            slam.add_measurements(world.measure())
-            slam.update()
+            advance(world, slam, odom)
+        return slam
+
+    def _simulate(self, plan: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Maps after the simulated plan."""
+        slam = self.simulated_slam(plan)
         return self.maps.build(slam.poses, slam.marginals().pose_cov, slam.landmarks)
 
     def execute(self, i: int) -> int:

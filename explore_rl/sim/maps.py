@@ -28,7 +28,9 @@ class MapContext:
 
     def occupancy(self, poses: np.ndarray, landmarks: np.ndarray) -> np.ndarray:
         """Occupancy probabilities (flat) of the belief's mean map."""
-        vis = visibility(self.grid, self.cfg, poses, self.centres)
+        return self._probabilities(visibility(self.grid, self.cfg, poses, self.centres), landmarks)
+
+    def _probabilities(self, vis: Visibility, landmarks: np.ndarray) -> np.ndarray:
         return probabilities(occupancy_logodds(self.grid, self.cfg, vis, landmarks))
 
     def visibility(self, poses: np.ndarray, first_index: int = 0, base: Visibility | None = None) -> Visibility:
@@ -44,7 +46,7 @@ class MapContext:
         """(occupancy probabilities, virtual-landmark covariance traces), both flat over the grid.
         ``vis`` may hold the pairs of all ``poses`` already (e.g. cached past poses + a plan's new ones)."""
         vis = visibility(self.grid, self.cfg, poses, self.centres) if vis is None else vis
-        prob = probabilities(occupancy_logodds(self.grid, self.cfg, vis, landmarks))
+        prob = self._probabilities(vis, landmarks)
         info = virtual_map_information(self.cfg, self.grid.size, poses, pose_cov, vis, self.centres)
         return prob, covariance_traces(info)
 

@@ -61,12 +61,7 @@ def test_predict_agrees_with_simulate_on_a_short_path(explored_state):
     plan = ex.plan(0)[:3]
     pred = BeliefPredictor(ex.cfg, ex.slam.poses, ex.slam.landmarks, ex.slam.landmark_keys, ex.marginals())
     b = pred.predict(plan, (ex.world.pose, ex.world.landmarks))
-    world, slam = ex.world.copy(), ex.slam.copy_resolved()
-    for odom in plan:
-        world.move(odom)
-        slam.add_odometry(odom)
-        slam.add_measurements(world.measure())
-        slam.update()
+    slam = ex.simulated_slam(plan)
     sim = slam.marginals()
     t_pred = np.trace(b.pose_cov, axis1=1, axis2=2)
     t_sim = np.trace(sim.pose_cov, axis1=1, axis2=2)

@@ -3,6 +3,7 @@ import numpy as np
 from gtsam.symbol_shorthand import L, X
 
 from explore_rl.sim.config import ExplorerConfig
+from explore_rl.sim.explorer import advance
 from explore_rl.sim.slam import Slam
 from explore_rl.sim.world import World
 
@@ -15,11 +16,7 @@ def _trajectory(steps=60, seed=5):
     s.update()
     rng = np.random.default_rng(seed)
     for _ in range(steps):
-        odom = np.array([rng.uniform(0, 2), 0.0, rng.uniform(-0.6, 0.6)])
-        w.move(odom)
-        s.add_odometry(odom)
-        s.add_measurements(w.measure())
-        s.update()
+        advance(w, s, np.array([rng.uniform(0, 2), 0.0, rng.uniform(-0.6, 0.6)]))
     return w, s
 
 
