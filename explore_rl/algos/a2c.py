@@ -1,6 +1,10 @@
-"""A2C over frontier slots (SPEC §7.2) on TorchRL parts: a masked categorical actor over the frontiers,
-a graph-level critic, n-step returns as in the reference (GAE with λ = 1) or GAE, and an entropy bonus
-that has a gradient (the reference's was detached)."""
+"""Actor-critic over frontier slots on TorchRL parts: a masked categorical actor over the frontiers, a
+graph-level critic, n-step returns as in the reference (GAE with λ = 1) or GAE, and an entropy bonus that
+has a gradient (the reference's was detached).
+
+``algo.name=a2c`` is the reference's A2C (SPEC §7.2): one gradient step per rollout. ``algo.name=ppo`` is
+PPO from the same parts: ``ppo_epochs`` passes over each rollout in shuffled minibatches with the clipped
+surrogate of ``ClipPPOLoss``, so every decision is learnt from several times."""
 
 from __future__ import annotations
 
@@ -10,7 +14,7 @@ import torch
 from omegaconf import DictConfig
 from tensordict.nn import TensorDictModule
 from torchrl.modules import MaskedCategorical, ProbabilisticActor, ValueOperator
-from torchrl.objectives import A2CLoss
+from torchrl.objectives import A2CLoss, ClipPPOLoss
 from torchrl.objectives.value import GAE
 
 from explore_rl.models import GRAPH_KEYS, POLICY_KEYS, FrontierNet, MCDropout, ValueNet
@@ -43,13 +47,33 @@ def make_a2c_parts(cfg: DictConfig, action_spec):
         raise ValueError(f"algo.value_estimator must be 'nstep' or 'gae' (got {cfg.algo.value_estimator!r})")
     lmbda = 1.0 if cfg.algo.value_estimator == "nstep" else cfg.algo.gae_lambda
     advantage = GAE(gamma=cfg.algo.gamma, lmbda=lmbda, value_network=critic, deactivate_vmap=True)
-    loss = A2CLoss(actor, critic, entropy_coeff=cfg.algo.entropy_coeff, critic_coeff=cfg.algo.critic_coeff,
-                   loss_critic_type="l2")
+    common = dict(entropy_coeff=cfg.algo.entropy_coeff, critic_coeff=cfg.algo.critic_coeff, loss_critic_type="l2")
+    if cfg.algo.name == "ppo":
+        loss = ClipPPOLoss(actor, critic, clip_epsilon=cfg.algo.clip_epsilon,
+                           normalize_advantage=cfg.algo.normalise_advantage, **common)
+    else:
+        loss = A2CLoss(actor, critic, **common)
     return net, actor, critic, advantage, loss
 
 
+def minibatches(flat, size: int):
+    """One shuffled pass over a flat batch in minibatches of at most ``size``."""
+    order = torch.randperm(flat.numel())
+    for start in range(0, flat.numel(), size):
+        yield flat[order[start:start + size]]
+
+
+def normalised_advantage(data) -> None:
+    """Standardise ``advantage`` over the batch in place (for A2C; PPO's loss does its own)."""
+    adv = data["advantage"]
+    if adv.numel() > 1:
+        data["advantage"] = (adv - adv.mean()) / adv.std().clamp_min(1e-6)
+
+
 def train_a2c(cfg: DictConfig, run_dir: Path, on_eval=None) -> Path:
-    """The A2C loop: collect ``frames_per_batch`` decisions, advantages, one update; returns the policy file."""
+    """The actor-critic loop: collect ``frames_per_batch`` decisions; A2C makes one update from them, PPO
+    ``ppo_epochs`` passes of minibatch updates (advantages recomputed before each pass); returns the policy
+    file."""
     seed_everything(cfg.seed)
     torch.set_num_threads(1)
     factory = env_factory(cfg)
@@ -77,29 +101,48 @@ def train_a2c(cfg: DictConfig, run_dir: Path, on_eval=None) -> Path:
     if collector is not None:
         try:
             for data in collector:
-                with torch.no_grad():
-                    advantage(data)
+                logs = []
+                for batch in updates_of(data, advantage, cfg.algo):
+                    out = loss(batch)
+                    total_loss = out["loss_objective"] + out["loss_critic"] + out.get("loss_entropy", 0.0)
+                    optim.zero_grad()
+                    total_loss.backward()
+                    torch.nn.utils.clip_grad_value_(loss.parameters(), cfg.optim.grad_clip_value)
+                    torch.nn.utils.clip_grad_norm_(loss.parameters(), cfg.optim.max_grad_norm)
+                    optim.step()
+                    updates += 1
+                    logs.append(out.detach())
                 flat = data.reshape(-1)
-                out = loss(flat)
-                total_loss = out["loss_objective"] + out["loss_critic"] + out.get("loss_entropy", 0.0)
-                optim.zero_grad()
-                total_loss.backward()
-                torch.nn.utils.clip_grad_value_(loss.parameters(), cfg.optim.grad_clip_value)
-                torch.nn.utils.clip_grad_norm_(loss.parameters(), cfg.optim.max_grad_norm)
-                optim.step()
-                updates += 1
                 frames += flat.numel()
                 if net.drop is not None:
                     net.drop.step(flat.numel())
                 collector.update_policy_weights_()
-                extra = {"train/loss_objective": out["loss_objective"].item(),
-                         "train/loss_critic": out["loss_critic"].item(),
-                         "train/entropy": out["entropy"].mean().item() if "entropy" in out.keys() else float("nan")}
-                monitor.observe(flat, frames, extra)
+                monitor.observe(flat, frames, loss_logs(logs))
                 periodic(frames)
         finally:
             collector.shutdown()
     checkpoint()
     monitor.close()
     return save_policy(run_dir / "policy.pt", net, model_config(cfg),
-                       {"algo": "a2c", "decisions": frames, "updates": updates, "episodes": monitor.episodes})
+                       {"algo": cfg.algo.name, "decisions": frames, "updates": updates, "episodes": monitor.episodes})
+
+
+def updates_of(data, advantage, algo):
+    """The minibatches one collected batch (time last) is learnt from: the whole batch once (A2C) or
+    ``ppo_epochs`` shuffled passes of ``minibatch_size`` (PPO), with advantages from the current critic
+    before each pass."""
+    ppo = algo.name == "ppo"
+    for _ in range(algo.ppo_epochs if ppo else 1):
+        with torch.no_grad():
+            advantage(data)
+        flat = data.reshape(-1)
+        if not ppo and algo.normalise_advantage:
+            normalised_advantage(flat)
+        yield from minibatches(flat, algo.minibatch_size if ppo else flat.numel())
+
+
+def loss_logs(outs) -> dict[str, float]:
+    """Mean of the loss terms (and PPO's clip fraction, KL estimate, explained variance) over one batch's updates."""
+    names = ("loss_objective", "loss_critic", "entropy", "clip_fraction", "kl_approx", "explained_variance")
+    keys = [k for k in names if k in outs[0].keys()]
+    return {f"train/{k}": float(sum(o[k].float().mean() for o in outs) / len(outs)) for k in keys}

@@ -28,7 +28,7 @@ class ModelSchema:
 
 @dataclass
 class AlgoSchema:
-    name: str = "dqn"  # dqn | a2c | supervised
+    name: str = "dqn"  # dqn | a2c | ppo | supervised
     gamma: float = 0.99
     # DQN
     double_dqn: bool = True
@@ -44,6 +44,11 @@ class AlgoSchema:
     gae_lambda: float = 0.95
     entropy_coeff: float = 0.01
     critic_coeff: float = 0.25
+    normalise_advantage: bool = False  # standardise advantages over each batch (A2C) / minibatch (PPO)
+    # PPO (same actor, critic and advantages as A2C)
+    ppo_epochs: int = 4
+    minibatch_size: int = 64
+    clip_epsilon: float = 0.2
     # supervised (EM labels)
     label_planner: str = "em"
     epochs: int = 20

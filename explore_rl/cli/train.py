@@ -14,7 +14,7 @@ from explore_rl.sim.config import ConfigError
 from . import CONF_DIR, run_job
 
 register_configs()
-ALGOS = ("dqn", "a2c", "supervised")
+ALGOS = ("dqn", "a2c", "ppo", "supervised")
 
 
 def train(cfg: DictConfig, run_dir: Path) -> Path:
@@ -28,7 +28,7 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
     t0 = time.perf_counter()
     if cfg.algo.name == "dqn":
         from explore_rl.algos.dqn import train_dqn as run
-    elif cfg.algo.name == "a2c":
+    elif cfg.algo.name in ("a2c", "ppo"):
         from explore_rl.algos.a2c import train_a2c as run
     else:
         from explore_rl.algos.supervised import train_supervised as run

@@ -1,7 +1,9 @@
 import torch
+from torchrl.modules import MaskedCategorical
 
-from explore_rl.algos.a2c import make_a2c_parts
+from explore_rl.algos.a2c import make_a2c_parts, normalised_advantage, updates_of
 from explore_rl.envs import make_env
+from explore_rl.models import POLICY_KEYS
 
 
 def test_nstep_returns_and_advantages_match_a_hand_computation(cfg):
@@ -41,3 +43,57 @@ def test_entropy_bonus_has_a_gradient(cfg):
     net.zero_grad()
     out["loss_entropy"].backward()
     assert any(p.grad is not None and p.grad.abs().sum() > 0 for p in net.parameters())
+
+
+def _rollout(env, actor, steps):
+    with torch.no_grad():  # as in the collector: the stored log-probabilities carry no graph
+        return env.rollout(steps, actor, break_when_any_done=False)
+
+
+def test_ppo_passes_cover_every_decision_once_per_epoch(cfg):
+    cfg.algo.name, cfg.algo.ppo_epochs, cfg.algo.minibatch_size = "ppo", 3, 4
+    env = make_env({"max_nodes": 256, "max_edges": 1024})
+    env.set_seed(2)
+    net, actor, critic, advantage, loss = make_a2c_parts(cfg, env.action_spec)
+    data = _rollout(env, actor, 10)
+    data["step_id"] = torch.arange(10)
+    batches = list(updates_of(data, advantage, cfg.algo))
+    assert [b.numel() for b in batches] == [4, 4, 2] * 3
+    for epoch in range(3):
+        seen = torch.cat([b["step_id"] for b in batches[3 * epoch:3 * epoch + 3]])
+        assert sorted(seen.tolist()) == list(range(10))
+    assert "advantage" in batches[0].keys() and "value_target" in batches[0].keys()
+
+
+def test_ppo_updates_raise_the_probability_of_advantaged_actions_and_keep_the_mask(cfg):
+    cfg.algo.name, cfg.algo.normalise_advantage, cfg.algo.entropy_coeff = "ppo", False, 0.0
+    env = make_env({"max_nodes": 256, "max_edges": 1024})
+    env.set_seed(3)
+    torch.manual_seed(0)
+    net, actor, critic, advantage, loss = make_a2c_parts(cfg, env.action_spec)
+    data = _rollout(env, actor, 8)
+    data["advantage"] = torch.ones(8, 1)
+    data["value_target"] = torch.zeros(8, 1)
+    optim = torch.optim.Adam(loss.parameters(), lr=1e-2)
+    for _ in range(30):
+        out = loss(data)
+        optim.zero_grad()
+        (out["loss_objective"] + out["loss_critic"]).backward()
+        optim.step()
+    with torch.no_grad():
+        after = actor(data.clone().exclude("action", "action_log_prob"))
+        logits = net(*[data[k] for k in POLICY_KEYS])
+    dist = MaskedCategorical(logits=logits, mask=data["action_mask"])
+    gain = dist.log_prob(data["action"]) - data["action_log_prob"]
+    assert (gain > 0).all() and out["clip_fraction"] > 0  # pushed up, and the clip engaged
+    assert data["action_mask"][torch.arange(8), after["action"]].all()
+    assert (dist.probs[~data["action_mask"]] == 0).all()
+
+
+def test_a2c_advantages_can_be_standardised():
+    from tensordict import TensorDict
+
+    td = TensorDict({"advantage": torch.tensor([[1.0], [2.0], [6.0]])}, batch_size=[3])
+    normalised_advantage(td)
+    torch.testing.assert_close(td["advantage"].mean(), torch.tensor(0.0), atol=1e-6, rtol=0)
+    torch.testing.assert_close(td["advantage"].std(), torch.tensor(1.0))

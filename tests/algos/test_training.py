@@ -63,7 +63,8 @@ def test_a_saved_policy_chooses_valid_actions(cfg):
 @pytest.mark.parametrize("experiment, extra", [
     ("dqn_gcn", ["collector.total_frames=24", "algo.init_random_frames=8", "algo.batch_size=8", "eval.interval=16",
                  "logger.log_interval=8", "eval.seeds=[5]"]),
-    ("a2c_ggnn", ["collector.total_frames=16", "collector.frames_per_batch=8"]),
+    ("a2c_ggnn", ["collector.total_frames=16", "collector.frames_per_batch=8", "algo.normalise_advantage=true"]),
+    ("ppo_ggnn", ["collector.total_frames=16", "collector.frames_per_batch=8", "algo.minibatch_size=4"]),
     ("supervised_gcn", ["collector.total_frames=12", "algo.epochs=2"]),
 ])
 def test_training_cli_smoke(experiment, extra, tmp_path):
