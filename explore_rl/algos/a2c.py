@@ -63,6 +63,15 @@ def minibatches(flat, size: int):
         yield flat[order[start:start + size]]
 
 
+def entropy_coeff_at(frames: int, algo) -> float:
+    """The entropy bonus after ``frames`` decisions: ``entropy_coeff`` annealed linearly to
+    ``entropy_coeff_end`` over ``entropy_anneal_frames`` (constant when the end is unset)."""
+    if algo.entropy_coeff_end is None:
+        return float(algo.entropy_coeff)
+    frac = min(1.0, frames / max(1, algo.entropy_anneal_frames))
+    return float(algo.entropy_coeff + frac * (algo.entropy_coeff_end - algo.entropy_coeff))
+
+
 def normalised_advantage(data) -> None:
     """Standardise ``advantage`` over the batch in place (for A2C; PPO's loss does its own)."""
     adv = data["advantage"]
@@ -101,6 +110,7 @@ def train_a2c(cfg: DictConfig, run_dir: Path, on_eval=None) -> Path:
     if collector is not None:
         try:
             for data in collector:
+                loss.entropy_coeff = entropy_coeff_at(frames, cfg.algo)
                 logs = []
                 for batch in updates_of(data, advantage, cfg.algo):
                     out = loss(batch)
@@ -117,7 +127,7 @@ def train_a2c(cfg: DictConfig, run_dir: Path, on_eval=None) -> Path:
                 if net.drop is not None:
                     net.drop.step(flat.numel())
                 collector.update_policy_weights_()
-                monitor.observe(flat, frames, loss_logs(logs))
+                monitor.observe(flat, frames, {**loss_logs(logs), "train/entropy_coeff": float(loss.entropy_coeff)})
                 periodic(frames)
         finally:
             collector.shutdown()

@@ -43,6 +43,8 @@ class AlgoSchema:
     value_estimator: str = "nstep"  # nstep (reference, GAE with λ = 1) | gae
     gae_lambda: float = 0.95
     entropy_coeff: float = 0.01
+    entropy_coeff_end: float | None = None  # set: anneal entropy_coeff linearly to this value
+    entropy_anneal_frames: int = 20000  # decisions
     critic_coeff: float = 0.25
     normalise_advantage: bool = False  # standardise advantages over each batch (A2C) / minibatch (PPO)
     # PPO (same actor, critic and advantages as A2C)

@@ -2,6 +2,8 @@
 
     python -m explore_rl.bench env     [--sizes 40 60 80 100] [--seconds 20] [--out bench_results]
     python -m explore_rl.bench reward  [--states 200] [--size 40]
+    python -m explore_rl.bench decisions [--planners nearest_frontier oracle_greedy] [--policies a.pt b.pt]
+                                         [--seeds 20] [--size 40]
 
 Both pin BLAS/OpenMP to one thread first (set before numpy loads), so figures are per core.
 """
@@ -170,6 +172,28 @@ def run_reward(args) -> dict:
     return out
 
 
+def run_decisions(args) -> dict:
+    """Decision quality (explore_rl.evaluation.decisions) of baselines and policy files on seeds 3000+."""
+    from explore_rl.evaluation.decisions import decision_quality
+    from explore_rl.planners import make_planner
+
+    seeds = range(3000, 3000 + args.seeds)
+    planners = [(name, lambda name=name: make_planner(name)) for name in args.planners]
+    for path in args.policies:
+        from explore_rl.algos.policy import policy_planner
+
+        planners.append((Path(path).parent.name or str(path), lambda path=path: policy_planner(path)))
+    out = {"map_size": args.size, "seeds": [seeds.start, seeds.stop - 1], "planners": {}}
+    print(f"{'planner':>24s} {'decisions':>9s} {'reward':>7s} {'regret':>7s} {'nearest':>8s} {'best':>6s} "
+          f"{'best|loop':>9s}")
+    for name, build in tqdm(planners, desc="planners"):
+        q = decision_quality(build(), seeds, args.size)
+        out["planners"][name] = q.row()
+        print(f"{name:>24s} {q.decisions:9d} {q.mean_reward:7.3f} {q.mean_regret:7.3f} {q.nearest_rate:8.1%} "
+              f"{q.best_rate:6.1%} {q.loop_closure_best_rate:9.1%}", flush=True)
+    return out
+
+
 def main(argv: list[str] | None = None) -> None:
     """Entry point."""
     ap = argparse.ArgumentParser(prog="python -m explore_rl.bench", description=__doc__.split("\n")[0])
@@ -181,12 +205,19 @@ def main(argv: list[str] | None = None) -> None:
     r = sub.add_parser("reward", help="predict vs simulate agreement and speed")
     r.add_argument("--states", type=int, default=200)
     r.add_argument("--size", type=float, default=40)
-    for p in (e, r):
+    d = sub.add_parser("decisions", help="choices scored by the training reward along each planner's trajectories")
+    d.add_argument("--planners", nargs="*", default=["nearest_frontier", "random", "em", "oracle_greedy"])
+    d.add_argument("--policies", nargs="*", default=[], help="policy files (policy.pt)")
+    d.add_argument("--seeds", type=int, default=20)
+    d.add_argument("--size", type=float, default=40)
+    for p in (e, r, d):
         p.add_argument("--out", type=Path, default=Path("bench_results"))
     args = ap.parse_args(argv)
     if any(s <= 0 for s in getattr(args, "sizes", [args.__dict__.get("size", 1)])) or getattr(args, "states", 1) < 1:
         ap.error("map sizes must be > 0 and --states >= 1")
-    res = run_env(args) if args.what == "env" else run_reward(args)
+    if getattr(args, "seeds", 1) < 1 or any(not Path(p).is_file() for p in getattr(args, "policies", [])):
+        ap.error("--seeds must be >= 1 and every --policies entry an existing file")
+    res = {"env": run_env, "reward": run_reward, "decisions": run_decisions}[args.what](args)
     args.out.mkdir(parents=True, exist_ok=True)
     path = args.out / f"{args.what}.json"
     tmp = path.with_suffix(".tmp")

@@ -1,7 +1,7 @@
 import torch
 from torchrl.modules import MaskedCategorical
 
-from explore_rl.algos.a2c import make_a2c_parts, normalised_advantage, updates_of
+from explore_rl.algos.a2c import entropy_coeff_at, make_a2c_parts, normalised_advantage, updates_of
 from explore_rl.envs import make_env
 from explore_rl.models import POLICY_KEYS
 
@@ -97,3 +97,10 @@ def test_a2c_advantages_can_be_standardised():
     normalised_advantage(td)
     torch.testing.assert_close(td["advantage"].mean(), torch.tensor(0.0), atol=1e-6, rtol=0)
     torch.testing.assert_close(td["advantage"].std(), torch.tensor(1.0))
+
+
+def test_entropy_bonus_anneals_linearly_and_holds(cfg):
+    cfg.algo.entropy_coeff = 0.2
+    assert entropy_coeff_at(5000, cfg.algo) == 0.2  # no end set: constant
+    cfg.algo.entropy_coeff_end, cfg.algo.entropy_anneal_frames = 0.0, 1000
+    assert [round(entropy_coeff_at(f, cfg.algo), 6) for f in (0, 500, 1000, 4000)] == [0.2, 0.1, 0.0, 0.0]

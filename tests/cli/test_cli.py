@@ -72,3 +72,15 @@ def test_console_scripts_are_installed(script):
     exe = Path(sys.executable).parent / script
     r = subprocess.run([str(exe), "--help"], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0 and "usage" in r.stdout
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(600)
+def test_bench_decisions_scores_baselines_and_a_shipped_policy(tmp_path):
+    r = _run(["explore_rl.bench", "decisions", "--seeds", "1", "--planners", "nearest_frontier",
+              "--policies", "policies/dqn_gcn/policy.pt", "--out", str(tmp_path)])
+    assert r.returncode == 0, r.stderr[-2000:]
+    rows = json.loads((tmp_path / "decisions.json").read_text())["planners"]
+    assert set(rows) == {"nearest_frontier", "dqn_gcn"} and rows["nearest_frontier"]["nearest_rate"] == 1.0
+    bad = _run(["explore_rl.bench", "decisions", "--policies", "no/such/policy.pt"])
+    assert bad.returncode == 2 and "existing file" in bad.stderr
