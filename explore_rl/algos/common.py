@@ -37,7 +37,7 @@ def model_config(cfg: DictConfig) -> ModelConfig:
     """The GNN config from the ``model`` group."""
     m = cfg.model
     return ModelConfig(backbone=m.backbone, hidden=m.hidden, layers=m.layers, edge_weight=m.edge_weight,
-                       normalise_features=m.normalise_features)
+                       normalise_features=m.normalise_features, aggr=m.aggr)
 
 
 def seed_everything(seed: int) -> None:

@@ -23,6 +23,7 @@ class ModelSchema:
     layers: int = 2
     edge_weight: str = "raw"  # raw | inverse
     normalise_features: bool = False
+    aggr: str = "add"  # GG-NN message aggregation: add (reference) | mean
     value_hidden: int = 64
 
 

@@ -24,13 +24,14 @@ class GCNBackbone(nn.Module):
 
 
 class GGNNBackbone(nn.Module):
-    """GatedGraphConv(hidden, steps) + ReLU; edge weights multiply the messages (the reference: 3 steps)."""
+    """GatedGraphConv(hidden, steps) + ReLU; edge weights multiply the messages, which are summed (the
+    reference: 3 steps, sum) or averaged over the neighbours (``aggr="mean"``: degree-independent scale)."""
 
-    def __init__(self, in_features: int, hidden: int, layers: int = 3):
+    def __init__(self, in_features: int, hidden: int, layers: int = 3, aggr: str = "add"):
         super().__init__()
         if hidden < in_features:
             raise ValueError(f"model.hidden must be >= {in_features} for GG-NN (got {hidden})")
-        self.conv = GatedGraphConv(hidden, num_layers=layers)
+        self.conv = GatedGraphConv(hidden, num_layers=layers, aggr=aggr)
 
     def forward(self, x, edge_index, edge_weight, batch):
         return torch.relu(self.conv(x, edge_index, edge_weight))
@@ -47,12 +48,12 @@ class GUNetBackbone(nn.Module):
         return torch.relu(self.net(x, edge_index, batch, edge_weight))
 
 
-def make_backbone(kind: str, in_features: int, hidden: int, layers: int) -> nn.Module:
-    """Build a backbone by name."""
+def make_backbone(kind: str, in_features: int, hidden: int, layers: int, aggr: str = "add") -> nn.Module:
+    """Build a backbone by name (``aggr`` applies to GG-NN)."""
     if kind == "gcn":
         return GCNBackbone(in_features, hidden, layers)
     if kind == "ggnn":
-        return GGNNBackbone(in_features, hidden, layers)
+        return GGNNBackbone(in_features, hidden, layers, aggr)
     if kind == "gunet":
         return GUNetBackbone(in_features, hidden, layers)
     raise ValueError(f"model.backbone must be one of {BACKBONES} (got {kind!r})")

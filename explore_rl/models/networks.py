@@ -16,6 +16,7 @@ from .mc_dropout import MCDropout
 GRAPH_KEYS = ("x", "node_mask", "edge_index", "edge_weight", "edge_mask")
 POLICY_KEYS = (*GRAPH_KEYS, "frontier_index")
 EDGE_WEIGHTS = ("raw", "inverse")
+AGGREGATIONS = ("add", "mean")
 
 
 @dataclass
@@ -28,10 +29,13 @@ class ModelConfig:
     in_features: int = 5
     edge_weight: str = "raw"  # raw distances (reference) or 1 / (1 + d)
     normalise_features: bool = False  # log1p(uncertainty), distance / 10, angle / 2π
+    aggr: str = "add"  # GG-NN messages: summed (reference) or averaged over the neighbours
 
     def __post_init__(self):
         if self.backbone not in BACKBONES:
             raise ValueError(f"model.backbone must be one of {BACKBONES} (got {self.backbone!r})")
+        if self.aggr not in AGGREGATIONS:
+            raise ValueError(f"model.aggr must be one of {AGGREGATIONS} (got {self.aggr!r})")
         if self.edge_weight not in EDGE_WEIGHTS:
             raise ValueError(f"model.edge_weight must be one of {EDGE_WEIGHTS} (got {self.edge_weight!r})")
         for name in ("hidden", "layers"):
@@ -46,7 +50,7 @@ class GraphEncoder(nn.Module):
     def __init__(self, cfg: ModelConfig):
         super().__init__()
         self.cfg = cfg
-        self.backbone = make_backbone(cfg.backbone, cfg.in_features, cfg.hidden, cfg.layers)
+        self.backbone = make_backbone(cfg.backbone, cfg.in_features, cfg.hidden, cfg.layers, cfg.aggr)
 
     def forward(self, x, node_mask, edge_index, edge_weight, edge_mask) -> tuple[torch.Tensor, FlatGraph]:
         g = flatten_padded(x, node_mask, edge_index, edge_weight, edge_mask)

@@ -60,3 +60,26 @@ def test_bad_model_config():
         ModelConfig(backbone="gat")
     with pytest.raises(ValueError, match="model.hidden"):
         ModelConfig(hidden=0)
+    with pytest.raises(ValueError, match="model.aggr"):
+        ModelConfig(aggr="max")
+
+
+def _doubled_edges(one):
+    """The same graph with every edge listed twice (twice the neighbours' messages under a sum)."""
+    out = one.clone()
+    e = int(one["edge_mask"].sum())
+    assert 2 * e <= one["edge_mask"].numel()
+    out["edge_index"][..., e:2 * e] = one["edge_index"][..., :e]
+    out["edge_weight"][e:2 * e] = one["edge_weight"][:e]
+    out["edge_mask"][e:2 * e] = True
+    return out
+
+
+def test_ggnn_mean_aggregation_is_independent_of_message_multiplicity(batch):
+    one = batch[2]
+    doubled = _doubled_edges(one)
+    for aggr, same in (("mean", True), ("add", False)):
+        torch.manual_seed(0)
+        f = FrontierNet(ModelConfig(backbone="ggnn", hidden=16, layers=2, aggr=aggr))
+        a, b = (f(*[g[k] for k in POLICY_KEYS]) for g in (one, doubled))
+        assert torch.allclose(a, b, atol=1e-5) == same
