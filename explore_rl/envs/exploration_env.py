@@ -7,6 +7,7 @@ frontier slot (``Categorical(1 + L)``, masked by ``action_mask`` through ``Actio
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -18,6 +19,7 @@ from torchrl.envs import ActionMask, EnvBase, TransformedEnv
 from explore_rl.sim.config import ConfigError, ExplorerConfig
 from explore_rl.sim.explorer import Explorer
 from explore_rl.sim.graph import ExplorationGraph
+from explore_rl.sim.slam import SlamFailure
 
 METRIC_KEYS = ("explored", "landmark_error", "max_localisation_uncertainty", "map_entropy", "distance", "env_steps")
 METRIC_SOURCES = {"env_steps": "step"}
@@ -143,7 +145,13 @@ class ExplorationEnv(EnvBase):
         else:
             r = ex.candidate_rewards()
             reward, loop = float(r.normalised[action]), r.loop_closure
-        ex.execute(action)
+        try:
+            ex.execute(action)
+        except SlamFailure as e:  # degenerate SLAM: end this episode, keep the run alive
+            warnings.warn(f"episode truncated: {e}", RuntimeWarning, stacklevel=2)
+            obs = {k: tensordict[k] for k in self.observation_spec.keys()}
+            return TensorDict({**obs, "reward": torch.zeros(1), "done": torch.tensor([True]),
+                               "terminated": torch.tensor([False]), "truncated": torch.tensor([True])}, batch_size=())
         obs, overflow = self._observation(ex.graph(), loop)
         terminated = ex.terminated
         truncated = (not terminated) and (ex.truncated or overflow)

@@ -48,6 +48,10 @@ class Marginals:
         return self._ensure()[1]
 
 
+class SlamFailure(RuntimeError):
+    """The SLAM problem is degenerate even when re-solved in batch (the episode cannot continue)."""
+
+
 class Slam:
     """iSAM2 back end: prior, odometry and bearing-range factors, one update per step."""
 
@@ -75,6 +79,8 @@ class Slam:
         self.poses = np.asarray(start_pose, float)[None, :].copy()
         self.landmarks = np.zeros((0, 2))
         self._marginals: Marginals | None = None
+        self._estimate: gtsam.Values | None = None
+        self.resolves = 0  # batch re-solves after an indeterminate incremental update
 
     @property
     def num_poses(self) -> int:
@@ -137,9 +143,17 @@ class Slam:
             self.landmark_keys, self.landmarks = keys[order], pts[order]
 
     def update(self) -> None:
-        """One iSAM2 update with the pending factors, then read the estimate back."""
+        """One iSAM2 update with the pending factors, then read the estimate back. If iSAM2 finds the
+        incremental system indeterminate (ill-conditioned after partial relinearisation), the whole graph
+        is re-solved: Levenberg-Marquardt from the current estimate, then a fresh iSAM2 at that point."""
         graph, values = self._pending
-        self.isam.update(graph, values)
+        try:
+            self.isam.update(graph, values)
+        except RuntimeError as e:
+            if "ndeterminate" not in str(e):
+                raise
+            self._resolve(values)
+            self.resolves += 1
         self._pending = (gtsam.NonlinearFactorGraph(), gtsam.Values())
         est = self.isam.calculateEstimate()
         self.poses = gtsam.utilities.extractPose2(est)
@@ -147,6 +161,20 @@ class Slam:
             self.landmarks = gtsam.utilities.extractPoint2(est)
         self._estimate = est
         self._marginals = None
+
+    def _resolve(self, new_values: gtsam.Values) -> None:
+        """Batch re-solve of all factors (the recovery path of ``update``); raises ``SlamFailure`` if the
+        full problem is degenerate too."""
+        initial = gtsam.Values(self._estimate) if self._estimate is not None else gtsam.Values()
+        initial.insert(new_values)
+        try:
+            params = gtsam.LevenbergMarquardtParams()
+            params.setMaxIterations(20)
+            est = gtsam.LevenbergMarquardtOptimizer(self.graph, initial, params).optimize()
+            self.isam = gtsam.ISAM2()
+            self.isam.update(self.graph, est)
+        except RuntimeError as e:
+            raise SlamFailure(f"SLAM could not be solved even in batch: {e}") from e
 
     def copy_resolved(self) -> Slam:
         """An independent copy on a fresh iSAM2 batch-solved from all factors (SPEC §2.6)."""

@@ -111,3 +111,22 @@ def test_parallel_env_two_workers():
         env.close()
     assert td.batch_size == torch.Size([2, 3])
     assert not torch.equal(td[0, 0]["x"], td[1, 0]["x"])  # workers explore different worlds
+
+
+def test_a_degenerate_slam_truncates_the_env_episode_instead_of_crashing(monkeypatch):
+    from explore_rl.envs import make_env
+    from explore_rl.sim import slam as slam_mod
+
+    env = make_env({"max_nodes": 256, "max_edges": 1024, "explorer": {"reward": {"mode": "none"}}})
+    env.set_seed(0)
+    td = env.reset()
+    td["action"] = torch.tensor(0)
+
+    def fail(self):
+        raise slam_mod.SlamFailure("SLAM could not be solved even in batch: test")
+
+    monkeypatch.setattr(slam_mod.Slam, "update", fail)
+    with pytest.warns(RuntimeWarning, match="episode truncated"):
+        out = env.step(td)["next"]
+    assert bool(out["truncated"]) and bool(out["done"]) and not bool(out["terminated"])
+    assert float(out["reward"]) == 0.0 and torch.equal(out["x"], td["x"])

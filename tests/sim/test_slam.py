@@ -1,5 +1,6 @@
 import gtsam
 import numpy as np
+import pytest
 from gtsam.symbol_shorthand import L, X
 
 from explore_rl.sim.config import ExplorerConfig
@@ -57,3 +58,50 @@ def test_copy_resolved_is_independent_and_equivalent():
     c.add_odometry(np.array([1.0, 0.0, 0.0]))
     c.update()
     assert c.num_poses == s.num_poses + 1 and len(s.odometry) == s.num_poses - 1
+
+
+class _FailingOnce:
+    """Stands in for an iSAM2 whose next update throws gtsam's indeterminate-system error."""
+
+    def __init__(self, isam, message="Indeterminate linear system detected while working near variable l4"):
+        self.isam, self.message, self.failed = isam, message, False
+
+    def update(self, graph, values):
+        if not self.failed:
+            self.failed = True
+            raise RuntimeError(self.message)
+        return self.isam.update(graph, values)
+
+    def __getattr__(self, name):
+        return getattr(self.isam, name)
+
+
+def _explorers(seed=3, decisions=4):
+    from explore_rl.sim.config import ExplorerConfig
+    from explore_rl.sim.explorer import Explorer
+
+    return [Explorer(ExplorerConfig(track_step_metrics=False)).reset(seed) for _ in range(2)], decisions
+
+
+def test_an_indeterminate_incremental_update_is_recovered_by_a_batch_resolve():
+    (plain, patched), decisions = _explorers()
+    for _ in range(decisions):
+        plain.execute(0)
+        patched.execute(0)
+    patched.slam.isam = _FailingOnce(patched.slam.isam)
+    plain.execute(0)
+    patched.execute(0)
+    assert patched.slam.resolves == 1 and not isinstance(patched.slam.isam, _FailingOnce)
+    # iSAM2 is approximate (relinearisation threshold): the batch optimum differs by millimetres
+    np.testing.assert_allclose(patched.slam.poses, plain.slam.poses, atol=1e-2)
+    np.testing.assert_allclose(patched.slam.landmarks, plain.slam.landmarks, atol=1e-2)
+    patched.execute(0)  # and it carries on incrementally
+    assert patched.slam.resolves == 1
+
+
+def test_other_isam_errors_are_not_swallowed():
+    (ex, _), _ = _explorers()
+    ex.slam.isam = _FailingOnce(ex.slam.isam, "some other gtsam error")
+    with pytest.raises(RuntimeError, match="some other"):
+        ex.execute(0)
+
