@@ -37,7 +37,8 @@ def model_config(cfg: DictConfig) -> ModelConfig:
     """The GNN config from the ``model`` group."""
     m = cfg.model
     return ModelConfig(backbone=m.backbone, hidden=m.hidden, layers=m.layers, edge_weight=m.edge_weight,
-                       normalise_features=m.normalise_features, aggr=m.aggr)
+                       normalise_features=m.normalise_features, aggr=m.aggr,
+                       encode_inputs=m.encode_inputs)
 
 
 def seed_everything(seed: int) -> None:

@@ -24,6 +24,7 @@ class ModelSchema:
     edge_weight: str = "raw"  # raw | inverse
     normalise_features: bool = False
     aggr: str = "add"  # GG-NN message aggregation: add (reference) | mean
+    encode_inputs: bool = False  # GG-NN: Linear + ReLU embedding of the features instead of zero-padding
     value_hidden: int = 64
 
 

@@ -27,13 +27,17 @@ class GGNNBackbone(nn.Module):
     """GatedGraphConv(hidden, steps) + ReLU; edge weights multiply the messages, which are summed (the
     reference: 3 steps, sum) or averaged over the neighbours (``aggr="mean"``: degree-independent scale)."""
 
-    def __init__(self, in_features: int, hidden: int, layers: int = 3, aggr: str = "add"):
+    def __init__(self, in_features: int, hidden: int, layers: int = 3, aggr: str = "add", encode: bool = False):
         super().__init__()
         if hidden < in_features:
             raise ValueError(f"model.hidden must be >= {in_features} for GG-NN (got {hidden})")
+        # the reference zero-pads the 5 features to the width; ``encode`` embeds them (Linear + ReLU) instead
+        self.encode = nn.Sequential(nn.Linear(in_features, hidden), nn.ReLU()) if encode else None
         self.conv = GatedGraphConv(hidden, num_layers=layers, aggr=aggr)
 
     def forward(self, x, edge_index, edge_weight, batch):
+        if self.encode is not None:
+            x = self.encode(x)
         return torch.relu(self.conv(x, edge_index, edge_weight))
 
 
@@ -48,12 +52,13 @@ class GUNetBackbone(nn.Module):
         return torch.relu(self.net(x, edge_index, batch, edge_weight))
 
 
-def make_backbone(kind: str, in_features: int, hidden: int, layers: int, aggr: str = "add") -> nn.Module:
-    """Build a backbone by name (``aggr`` applies to GG-NN)."""
+def make_backbone(kind: str, in_features: int, hidden: int, layers: int, aggr: str = "add",
+                  encode: bool = False) -> nn.Module:
+    """Build a backbone by name (``aggr`` and ``encode`` apply to GG-NN)."""
     if kind == "gcn":
         return GCNBackbone(in_features, hidden, layers)
     if kind == "ggnn":
-        return GGNNBackbone(in_features, hidden, layers, aggr)
+        return GGNNBackbone(in_features, hidden, layers, aggr, encode)
     if kind == "gunet":
         return GUNetBackbone(in_features, hidden, layers)
     raise ValueError(f"model.backbone must be one of {BACKBONES} (got {kind!r})")

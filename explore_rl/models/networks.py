@@ -30,6 +30,7 @@ class ModelConfig:
     edge_weight: str = "raw"  # raw distances (reference) or 1 / (1 + d)
     normalise_features: bool = False  # log1p(uncertainty), distance / 10, angle / 2π
     aggr: str = "add"  # GG-NN messages: summed (reference) or averaged over the neighbours
+    encode_inputs: bool = False  # GG-NN: embed the features (Linear + ReLU) instead of zero-padding them
 
     def __post_init__(self):
         if self.backbone not in BACKBONES:
@@ -50,7 +51,8 @@ class GraphEncoder(nn.Module):
     def __init__(self, cfg: ModelConfig):
         super().__init__()
         self.cfg = cfg
-        self.backbone = make_backbone(cfg.backbone, cfg.in_features, cfg.hidden, cfg.layers, cfg.aggr)
+        self.backbone = make_backbone(cfg.backbone, cfg.in_features, cfg.hidden, cfg.layers, cfg.aggr,
+                                      cfg.encode_inputs)
 
     def forward(self, x, node_mask, edge_index, edge_weight, edge_mask) -> tuple[torch.Tensor, FlatGraph]:
         g = flatten_padded(x, node_mask, edge_index, edge_weight, edge_mask)

@@ -37,10 +37,11 @@ def test_mc_dropout_active_only_while_acting():
         assert 0.2 < float((d(h) == 0).float().mean()) < 0.3
 
 
-@pytest.mark.parametrize("backbone", ["gcn", "ggnn", "gunet"])
-def test_networks_batch_equals_single_and_ignore_padding(batch, backbone):
+@pytest.mark.parametrize("backbone, extra", [("gcn", {}), ("ggnn", {}), ("gunet", {}),
+                                             ("ggnn", {"encode_inputs": True, "aggr": "mean"})])
+def test_networks_batch_equals_single_and_ignore_padding(batch, backbone, extra):
     torch.manual_seed(0)
-    cfg = ModelConfig(backbone=backbone, hidden=16, layers=2)
+    cfg = ModelConfig(backbone=backbone, hidden=16, layers=2, **extra)
     f, v = FrontierNet(cfg), ValueNet(cfg)
     q = f(*[batch[k] for k in POLICY_KEYS])
     assert q.shape == batch["action_mask"].shape
