@@ -40,8 +40,14 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--name", required=True, help="folder name under policies/")
     ap.add_argument("--eval", type=Path, nargs="*", default=[], help="evaluation run directories (summary.json)")
     ap.add_argument("--out", type=Path, default=POLICIES)
+    ap.add_argument("--from-checkpoint", action="store_true",
+                    help="first write policy.pt from the run's last checkpoint (a run that did not finish)")
     args = ap.parse_args(argv)
     try:
+        if args.from_checkpoint:
+            from ..algos.export import export_policy
+
+            export_policy(args.run)
         _, meta = load_policy(args.run / "policy.pt")
         config_text = (args.run / "config.yaml").read_text()
         rows = [r for d in args.eval for r in json.loads((d / "summary.json").read_text())]

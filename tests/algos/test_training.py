@@ -100,3 +100,31 @@ def test_parallel_multirun_over_algorithms(tmp_path):
     assert "Joblib.Parallel(n_jobs=2" in r.stdout + r.stderr
     for name in ("dqn_gcn_seed0", "supervised_gcn_seed0"):
         load_policy(tmp_path / name / "policy.pt")
+
+
+@pytest.mark.timeout(600)
+@pytest.mark.parametrize("algo", ["dqn", "ppo"])
+def test_a_policy_exported_from_the_last_checkpoint_equals_the_final_policy(cfg, algo):
+    from omegaconf import OmegaConf
+
+    from explore_rl.algos.a2c import train_a2c
+    from explore_rl.algos.export import export_policy
+
+    run = Path(cfg.run_dir)
+    cfg = _small(cfg, 16)
+    cfg.algo.name, cfg.algo.minibatch_size = algo, 4
+    run.mkdir(parents=True, exist_ok=True)
+    (run / "config.yaml").write_text(OmegaConf.to_yaml(cfg))
+    final, _ = load_policy((train_dqn if algo == "dqn" else train_a2c)(cfg, run))
+    (run / "policy.pt").unlink()
+    exported, meta = load_policy(export_policy(run))
+    assert meta["decisions"] == 16 and meta["algo"] == algo and "exported" in meta["note"]
+    for (n1, p1), (n2, p2) in zip(final.state_dict().items(), exported.state_dict().items(), strict=True):
+        assert n1 == n2 and torch.equal(p1, p2)
+
+
+def test_export_needs_a_checkpoint(tmp_path):
+    from explore_rl.algos.export import export_policy
+
+    with pytest.raises(FileNotFoundError, match="config.yaml"):
+        export_policy(tmp_path)
