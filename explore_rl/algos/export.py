@@ -14,7 +14,9 @@ from .policy import save_policy
 
 def export_policy(run_dir: str | Path) -> Path:
     """Write ``run_dir/policy.pt`` from ``run_dir/checkpoint.pt`` and ``config.yaml`` (DQN, A2C, PPO runs);
-    the meta records the decisions the checkpoint had reached and that it was exported."""
+    the meta records the decisions the checkpoint had reached, that it was exported, and the wall time
+    from the run's (last) start (``config.yaml`` is written then) to that checkpoint, and the commit the
+    training CLI recorded in ``commit.txt``."""
     run_dir = Path(run_dir)
     for f in ("config.yaml", "checkpoint.pt"):
         if not (run_dir / f).is_file():
@@ -36,6 +38,9 @@ def export_policy(run_dir: str | Path) -> Path:
     probe.close()
     state = torch.load(run_dir / "checkpoint.pt", map_location="cpu", weights_only=False)
     loss.load_state_dict(state["loss"])
+    wall = (run_dir / "checkpoint.pt").stat().st_mtime - (run_dir / "config.yaml").stat().st_mtime
     meta = {"algo": cfg.algo.name, "decisions": state["frames"], "updates": state["updates"],
-            "episodes": state["episodes"], "note": f"exported from checkpoint.pt at {state['frames']} decisions"}
+            "episodes": state["episodes"], "wall_s": round(wall, 1),
+            "commit": (run_dir / "commit.txt").read_text().strip() if (run_dir / "commit.txt").is_file() else "unknown",
+            "note": f"exported from checkpoint.pt at {state['frames']} decisions (wall time up to that checkpoint)"}
     return save_policy(run_dir / "policy.pt", net, model_config(cfg), meta)

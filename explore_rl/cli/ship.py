@@ -42,6 +42,7 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--out", type=Path, default=POLICIES)
     ap.add_argument("--from-checkpoint", action="store_true",
                     help="first write policy.pt from the run's last checkpoint (a run that did not finish)")
+    ap.add_argument("--note", default="", help="appended to the model card's note (e.g. how the run ended)")
     args = ap.parse_args(argv)
     try:
         if args.from_checkpoint:
@@ -49,6 +50,8 @@ def main(argv: list[str] | None = None) -> None:
 
             export_policy(args.run)
         _, meta = load_policy(args.run / "policy.pt")
+        if args.note:
+            meta["note"] = f"{meta['note']}; {args.note}" if meta.get("note") else args.note
         config_text = (args.run / "config.yaml").read_text()
         rows = [r for d in args.eval for r in json.loads((d / "summary.json").read_text())]
     except (FileNotFoundError, ValueError) as e:

@@ -25,6 +25,7 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
         raise ConfigError("collector.total_frames and collector.frames_per_batch must be >= 1")
     run_dir.mkdir(parents=True, exist_ok=True)
     (run_dir / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
+    (run_dir / "commit.txt").write_text(git_commit() + "\n")  # for a policy exported from a checkpoint
     t0 = time.perf_counter()
     if cfg.algo.name == "dqn":
         from explore_rl.algos.dqn import train_dqn as run

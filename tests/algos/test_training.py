@@ -74,6 +74,7 @@ def test_training_cli_smoke(experiment, extra, tmp_path):
                        capture_output=True, text=True, timeout=850)
     assert r.returncode == 0, r.stderr[-3000:]
     assert (tmp_path / "policy.pt").exists() and (tmp_path / "config.yaml").exists()
+    assert (tmp_path / "commit.txt").read_text().strip() == load_policy(tmp_path / "policy.pt")[1]["commit"]
     events = list(tmp_path.glob("tb/**/events.out.tfevents.*"))
     assert events
     meta = load_policy(tmp_path / "policy.pt")[1]
@@ -118,7 +119,7 @@ def test_a_policy_exported_from_the_last_checkpoint_equals_the_final_policy(cfg,
     final, _ = load_policy((train_dqn if algo == "dqn" else train_a2c)(cfg, run))
     (run / "policy.pt").unlink()
     exported, meta = load_policy(export_policy(run))
-    assert meta["decisions"] == 16 and meta["algo"] == algo and "exported" in meta["note"]
+    assert meta["decisions"] == 16 and meta["algo"] == algo and "exported" in meta["note"] and meta["wall_s"] >= 0
     for (n1, p1), (n2, p2) in zip(final.state_dict().items(), exported.state_dict().items(), strict=True):
         assert n1 == n2 and torch.equal(p1, p2)
 
