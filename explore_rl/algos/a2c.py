@@ -3,8 +3,10 @@ graph-level critic, n-step returns as in the reference (GAE with λ = 1) or GAE,
 has a gradient (the reference's was detached).
 
 ``algo.name=a2c`` is the reference's A2C (SPEC §7.2): one gradient step per rollout. ``algo.name=ppo`` is
-PPO from the same parts: ``ppo_epochs`` passes over each rollout in shuffled minibatches with the clipped
-surrogate of ``ClipPPOLoss``, so every decision is learnt from several times."""
+PPO from the same parts: ``update_epochs`` passes over each rollout in shuffled minibatches with the
+clipped surrogate of ``ClipPPOLoss``, so every decision is learnt from several times. ``algo.critic=frontier``
+replaces the graph-level critic by a per-frontier one and the sampled-action gradient by the all-action
+one (``frontier_critic.py``)."""
 
 from __future__ import annotations
 
@@ -30,11 +32,12 @@ from .common import (
     save_checkpoint,
     seed_everything,
 )
+from .frontier_critic import FrontierCriticLoss
 from .policy import save_policy
 
 
 def make_a2c_parts(cfg: DictConfig, action_spec):
-    """(actor network, actor, critic, advantage module, loss)."""
+    """(actor network, actor, critic, advantage module or None, loss)."""
     ex = cfg.exploration
     drop = MCDropout(ex.p_init, ex.p_end, ex.annealing_steps, ex.hold_steps, ex.p_train) \
         if ex.kind == "mc_dropout" and ex.p_init > 0 else None
@@ -42,6 +45,18 @@ def make_a2c_parts(cfg: DictConfig, action_spec):
     actor = ProbabilisticActor(TensorDictModule(net, in_keys=list(POLICY_KEYS), out_keys=["logits"]),
                                in_keys={"logits": "logits", "mask": "action_mask"}, out_keys=["action"],
                                distribution_class=MaskedCategorical, return_log_prob=True, spec=action_spec)
+    if cfg.algo.critic == "frontier":
+        if cfg.algo.name != "a2c":
+            raise ValueError("algo.critic=frontier goes with algo=a2c (PPO's clipped loss needs the state critic)")
+        critic_net = FrontierNet(model_config(cfg))
+        loss = FrontierCriticLoss(net, critic_net, cfg.algo.gamma, cfg.algo.entropy_coeff, cfg.algo.critic_coeff,
+                                  cfg.algo.critic_bootstrap)
+        return net, actor, critic_net, None, loss
+    if cfg.algo.critic != "state":
+        raise ValueError(f"algo.critic must be 'state' or 'frontier' (got {cfg.algo.critic!r})")
+    if cfg.algo.name == "a2c" and cfg.algo.update_epochs != 1:
+        raise ValueError("A2C with the graph-level critic is on-policy: algo.update_epochs must be 1 (use "
+                         "algo=ppo or algo.critic=frontier to reuse batches)")
     critic = ValueOperator(ValueNet(model_config(cfg), cfg.model.value_hidden), in_keys=list(GRAPH_KEYS))
     if cfg.algo.value_estimator not in ("nstep", "gae"):
         raise ValueError(f"algo.value_estimator must be 'nstep' or 'gae' (got {cfg.algo.value_estimator!r})")
@@ -80,9 +95,8 @@ def normalised_advantage(data) -> None:
 
 
 def train_a2c(cfg: DictConfig, run_dir: Path, on_eval=None) -> Path:
-    """The actor-critic loop: collect ``frames_per_batch`` decisions; A2C makes one update from them, PPO
-    ``ppo_epochs`` passes of minibatch updates (advantages recomputed before each pass); returns the policy
-    file."""
+    """The actor-critic loop: collect ``frames_per_batch`` decisions, then ``update_epochs`` passes of
+    minibatch updates over them (A2C: one step on the whole batch); returns the policy file."""
     seed_everything(cfg.seed)
     torch.set_num_threads(1)
     factory = env_factory(cfg)
@@ -138,21 +152,22 @@ def train_a2c(cfg: DictConfig, run_dir: Path, on_eval=None) -> Path:
 
 
 def updates_of(data, advantage, algo):
-    """The minibatches one collected batch (time last) is learnt from: the whole batch once (A2C) or
-    ``ppo_epochs`` shuffled passes of ``minibatch_size`` (PPO), with advantages from the current critic
-    before each pass."""
-    ppo = algo.name == "ppo"
-    for _ in range(algo.ppo_epochs if ppo else 1):
-        with torch.no_grad():
-            advantage(data)
+    """The minibatches one collected batch (time last) is learnt from: ``update_epochs`` shuffled passes
+    of ``minibatch_size`` (0 = the whole batch), with advantages from the current critic before each pass
+    (none for the frontier critic, whose loss bootstraps itself)."""
+    for _ in range(algo.update_epochs):
+        if advantage is not None:
+            with torch.no_grad():
+                advantage(data)
         flat = data.reshape(-1)
-        if not ppo and algo.normalise_advantage:
+        if advantage is not None and algo.name == "a2c" and algo.normalise_advantage:
             normalised_advantage(flat)
-        yield from minibatches(flat, algo.minibatch_size if ppo else flat.numel())
+        yield from minibatches(flat, algo.minibatch_size or flat.numel())
 
 
 def loss_logs(outs) -> dict[str, float]:
     """Mean of the loss terms (and PPO's clip fraction, KL estimate, explained variance) over one batch's updates."""
-    names = ("loss_objective", "loss_critic", "entropy", "clip_fraction", "kl_approx", "explained_variance")
+    names = ("loss_objective", "loss_critic", "entropy", "clip_fraction", "kl_approx", "explained_variance",
+             "chosen_q")
     keys = [k for k in names if k in outs[0].keys()]
     return {f"train/{k}": float(sum(o[k].float().mean() for o in outs) / len(outs)) for k in keys}

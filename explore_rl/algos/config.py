@@ -49,9 +49,11 @@ class AlgoSchema:
     entropy_anneal_frames: int = 20000  # decisions
     critic_coeff: float = 0.25
     normalise_advantage: bool = False  # standardise advantages over each batch (A2C) / minibatch (PPO)
+    critic: str = "state"  # state: graph-level V(G) (reference code) | frontier: Q(G, f), see frontier_critic.py
+    critic_bootstrap: str = "expected"  # frontier critic: V(G') = Σ π Q (expected) | max_f Q (the paper)
+    update_epochs: int = 1  # passes over each collected batch (PPO, frontier critic; plain A2C: 1)
+    minibatch_size: int = 0  # decisions per gradient step; 0 = the whole batch
     # PPO (same actor, critic and advantages as A2C)
-    ppo_epochs: int = 4
-    minibatch_size: int = 64
     clip_epsilon: float = 0.2
     # supervised (EM labels)
     label_planner: str = "em"

@@ -51,7 +51,7 @@ def _rollout(env, actor, steps):
 
 
 def test_ppo_passes_cover_every_decision_once_per_epoch(cfg):
-    cfg.algo.name, cfg.algo.ppo_epochs, cfg.algo.minibatch_size = "ppo", 3, 4
+    cfg.algo.name, cfg.algo.update_epochs, cfg.algo.minibatch_size = "ppo", 3, 4
     env = make_env({"max_nodes": 256, "max_edges": 1024})
     env.set_seed(2)
     net, actor, critic, advantage, loss = make_a2c_parts(cfg, env.action_spec)
