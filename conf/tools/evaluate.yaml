@@ -4,7 +4,8 @@
 #   python -m explore_rl.evaluate planner=policy checkpoint=policies/dqn_gcn/policy.pt name=dqn_gcn
 # Results go to a stable folder per planner and size, so a rerun resumes (skips finished trials).
 planner: nearest_frontier       # nearest_frontier | random | em | oracle_greedy | policy
-planner_options: {}             # e.g. {mode: simulate} for oracle_greedy, {uncertainty_cells: all} for em
+planner_options: {}             # e.g. {mode: simulate} for oracle_greedy, {uncertainty_cells: all} for em,
+                                #   {sample: true} for an actor-critic policy (draws from π instead of argmax)
 checkpoint: null                # planner=policy: a policy.pt written by `python -m explore_rl.train`
 name: ${planner}                # the method's name in tables and plots (set it for policies: name=dqn_gcn)
 env:

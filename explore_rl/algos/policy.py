@@ -55,8 +55,11 @@ def graph_scorer(net: FrontierNet):
     return score
 
 
-def policy_planner(checkpoint: str | os.PathLike, name: str = "policy") -> PolicyPlanner:
-    """A planner that acts by argmax of the saved network's frontier scores."""
+def policy_planner(checkpoint: str | os.PathLike, name: str = "policy", sample: bool = False) -> PolicyPlanner:
+    """A planner that acts by argmax of the saved network's frontier scores (``sample``: draws from their
+    softmax, for actor-critic policies)."""
     torch.set_num_threads(1)
-    net, _ = load_policy(checkpoint)
-    return PolicyPlanner(graph_scorer(net), name=name)
+    net, meta = load_policy(checkpoint)
+    if sample and meta.get("algo") not in ("a2c", "ppo"):
+        raise ValueError(f"sampling needs an actor-critic policy (logits); {checkpoint} is {meta.get('algo')!r}")
+    return PolicyPlanner(graph_scorer(net), name=name, sample=sample)

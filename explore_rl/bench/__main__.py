@@ -3,7 +3,7 @@
     python -m explore_rl.bench env     [--sizes 40 60 80 100] [--seconds 20] [--out bench_results]
     python -m explore_rl.bench reward  [--states 200] [--size 40]
     python -m explore_rl.bench decisions [--planners nearest_frontier oracle_greedy] [--policies a.pt b.pt]
-                                         [--seeds 20] [--size 40]
+                                         [--sample] [--seeds 20] [--size 40]
 
 Both pin BLAS/OpenMP to one thread first (set before numpy loads), so figures are per core.
 """
@@ -182,7 +182,8 @@ def run_decisions(args) -> dict:
     for path in args.policies:
         from explore_rl.algos.policy import policy_planner
 
-        planners.append((Path(path).parent.name or str(path), lambda path=path: policy_planner(path)))
+        name = (Path(path).parent.name or str(path)) + (" (sampled)" if args.sample else "")
+        planners.append((name, lambda path=path: policy_planner(path, sample=args.sample)))
     out = {"map_size": args.size, "seeds": [seeds.start, seeds.stop - 1], "planners": {}}
     print(f"{'planner':>24s} {'decisions':>9s} {'reward':>7s} {'regret':>7s} {'nearest':>8s} {'best':>6s} "
           f"{'best|loop':>9s}")
@@ -208,6 +209,7 @@ def main(argv: list[str] | None = None) -> None:
     d = sub.add_parser("decisions", help="choices scored by the training reward along each planner's trajectories")
     d.add_argument("--planners", nargs="*", default=["nearest_frontier", "random", "em", "oracle_greedy"])
     d.add_argument("--policies", nargs="*", default=[], help="policy files (policy.pt)")
+    d.add_argument("--sample", action="store_true", help="actor-critic policies draw from π instead of argmax")
     d.add_argument("--seeds", type=int, default=20)
     d.add_argument("--size", type=float, default=40)
     for p in (e, r, d):

@@ -37,11 +37,14 @@ def trial_specs(cfg: DictConfig) -> list[TrialSpec]:
     horizon = horizon_for(size, cfg.env.horizon)
     options = OmegaConf.to_container(cfg.planner_options, resolve=True)
     if cfg.planner == "policy":
-        from explore_rl.algos.policy import load_policy  # torch is imported only for policies
+        from explore_rl.algos.policy import policy_planner  # torch is imported only for policies
 
-        options = {"checkpoint": str(Path(cfg.checkpoint).resolve())}
+        unknown = set(options) - {"sample"}
+        if unknown:
+            raise ConfigError(f"planner_options for a policy: only 'sample' (got {sorted(unknown)})")
+        options = {"checkpoint": str(Path(cfg.checkpoint).resolve()), "sample": bool(options.get("sample", False))}
         try:
-            load_policy(options["checkpoint"])
+            policy_planner(options["checkpoint"], sample=options["sample"])
         except (ValueError, RuntimeError, KeyError) as e:
             raise ConfigError(f"checkpoint {cfg.checkpoint!r}: {e}") from e
     else:

@@ -73,7 +73,8 @@ def run_trial(spec: TrialSpec) -> dict:
     if kind == "policy":
         from explore_rl.algos.policy import policy_planner  # torch only where a policy is evaluated
 
-        planner = policy_planner(spec.planner_options["checkpoint"], name=spec.method)
+        opts = spec.planner_options
+        planner = policy_planner(opts["checkpoint"], name=spec.method, sample=bool(opts.get("sample", False)))
     else:
         planner = make_planner(kind, **spec.planner_options)
     planner.reset(spec.seed)

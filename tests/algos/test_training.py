@@ -129,3 +129,9 @@ def test_export_needs_a_checkpoint(tmp_path):
 
     with pytest.raises(FileNotFoundError, match="config.yaml"):
         export_policy(tmp_path)
+
+
+def test_only_actor_critic_policies_can_be_sampled():
+    with pytest.raises(ValueError, match="actor-critic"):
+        policy_planner(ROOT / "policies" / "dqn_gcn" / "policy.pt", sample=True)
+    assert policy_planner(ROOT / "policies" / "a2c_ggnn" / "policy.pt", sample=True).sample

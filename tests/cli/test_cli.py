@@ -44,9 +44,11 @@ def test_evaluate_two_trials_then_report(tmp_path):
                                         ("env.map_size=0", "env.map_size must be > 0"),
                                         ("trials=0", "trials must be an integer >= 1"),
                                         ("checkpoint=/nonexistent.pt", "checkpoint '/nonexistent.pt' does not exist"),
-                                        ("env.map_size=50", "env.horizon must be set")])
+                                        ("env.map_size=50", "env.horizon must be set"),
+                                        ("planner=policy checkpoint=policies/dqn_gcn/policy.pt "
+                                         "+planner_options.sample=true", "sampling needs an actor-critic")])
 def test_evaluate_bad_arguments_fail_at_once(arg, field, tmp_path):
-    r = _run(["explore_rl.evaluate", arg, f"hydra.run.dir={tmp_path}"], timeout=120)
+    r = _run(["explore_rl.evaluate", *arg.split(), f"hydra.run.dir={tmp_path}"], timeout=120)
     assert r.returncode == 2
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and field in lines[0]

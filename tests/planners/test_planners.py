@@ -53,3 +53,16 @@ def test_policy_planner_and_bad_names(state):
         make_planner("greedy")
     with pytest.raises(ValueError, match="planner.mode"):
         OracleGreedy("none")
+
+
+def test_a_sampling_policy_draws_from_the_softmax_of_its_scores_reproducibly(state):
+    n = len(state.candidates())
+    scores = np.log(np.arange(1, n + 1, dtype=float))  # softmax ∝ 1, 2, ..., n
+    planner = PolicyPlanner(lambda graph: scores, sample=True)
+    planner.reset(5)
+    draws = np.array([planner.choose(state) for _ in range(3000)])
+    freq = np.bincount(draws, minlength=n) / len(draws)
+    np.testing.assert_allclose(freq, np.arange(1, n + 1) / (n * (n + 1) / 2), atol=0.03)
+    planner.reset(5)
+    assert [planner.choose(state) for _ in range(20)] == draws[:20].tolist()
+    assert PolicyPlanner(lambda graph: scores).choose(state) == n - 1  # greedy: the argmax
