@@ -1,6 +1,11 @@
 """GNN models over padded exploration graphs."""
 
-from .mc_dropout import MCDropout
-from .networks import GRAPH_KEYS, POLICY_KEYS, FrontierNet, ModelConfig, ValueNet
+import warnings
+
+# torch-geometric 2.8 still scripts a few helpers at import; torch 2.15 warns about it on every run
+warnings.filterwarnings("ignore", message=r"`torch.jit.script` is deprecated", category=FutureWarning)
+
+from .mc_dropout import MCDropout  # noqa: E402
+from .networks import GRAPH_KEYS, POLICY_KEYS, FrontierNet, ModelConfig, ValueNet  # noqa: E402
 
 __all__ = ["GRAPH_KEYS", "POLICY_KEYS", "FrontierNet", "MCDropout", "ModelConfig", "ValueNet"]
