@@ -1,11 +1,14 @@
 # @package _global_
-# A2C + GG-NN, CPU budget (normalised inputs; 10-decision rollouts: 4x the updates of the reference per decision).
+# A2C + GG-NN, CPU budget. The critic scores every frontier, Q(G, f) (the paper's V(G) = max_f Q(G, f) family;
+# algo.critic=state is the reference code's graph-level V), and the actor learns on all valid frontiers of each
+# state; each 100-decision batch is used for 4 passes of 50-decision minibatches. With the graph-level critic
+# this config's greedy policy stayed at nearest-frontier level (see policies/a2c_ggnn/MODEL_CARD.md).
 defaults:
   - override /algo: a2c
   - override /model: ggnn
 model: {hidden: 64, layers: 3, normalise_features: true, edge_weight: inverse}
-collector: {total_frames: 30000, frames_per_batch: 10}
-algo: {gamma: 0.7, value_estimator: gae, gae_lambda: 0.95, entropy_coeff: 0.01, critic_coeff: 0.5}
+collector: {total_frames: 30000, frames_per_batch: 100}
+algo: {gamma: 0.7, critic: frontier, update_epochs: 4, minibatch_size: 50, entropy_coeff: 0.01, critic_coeff: 0.5}
 exploration: {p_init: 0.0, p_end: 0.0}
 optim: {lr: 3.0e-4}
 eval: {interval: 5000}

@@ -25,7 +25,8 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
         raise ConfigError("collector.total_frames and collector.frames_per_batch must be >= 1")
     run_dir.mkdir(parents=True, exist_ok=True)
     (run_dir / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
-    (run_dir / "commit.txt").write_text(git_commit() + "\n")  # for a policy exported from a checkpoint
+    commit = git_commit()  # the code this process runs, whatever the tree holds when it ends
+    (run_dir / "commit.txt").write_text(commit + "\n")  # also for a policy exported from a checkpoint
     t0 = time.perf_counter()
     if cfg.algo.name == "dqn":
         from explore_rl.algos.dqn import train_dqn as run
@@ -35,7 +36,7 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
         from explore_rl.algos.supervised import train_supervised as run
     path = run(cfg, run_dir, log_eval_map)
     wall = time.perf_counter() - t0
-    annotate_policy(path, {"wall_s": round(wall, 1), "commit": git_commit(), "experiment_config": "config.yaml"})
+    annotate_policy(path, {"wall_s": round(wall, 1), "commit": commit, "experiment_config": "config.yaml"})
     print(f"policy: {path} ({wall:.0f} s)")
     return path
 
