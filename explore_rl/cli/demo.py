@@ -7,7 +7,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..evaluation.protocol import TrialSpec, horizon_for, run_protocol
+from ..evaluation.protocol import TrialSpec, horizon_for, policy_options, run_protocol
 from ..evaluation.report import build_report
 from . import CONF_DIR
 
@@ -35,7 +35,7 @@ def main(argv: list[str] | None = None) -> None:
         sys.exit(2)
     horizon = horizon_for(args.map_size)
     specs = [TrialSpec(m, args.map_size, s, horizon) for m in BASELINES for s in range(args.trials)]
-    specs += [TrialSpec(p.parent.name, args.map_size, s, horizon, {"checkpoint": str(p.resolve())}, {}, "policy")
+    specs += [TrialSpec(p.parent.name, args.map_size, s, horizon, policy_options(p), {}, "policy")
               for p in policies for s in range(args.trials)]
     print(f"{len(BASELINES)} baselines + {len(policies)} policies × {args.trials} seeds on {args.map_size:g} m maps")
     trials = run_protocol(specs, args.out, args.workers, resume=True)

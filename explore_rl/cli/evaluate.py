@@ -11,7 +11,14 @@ from omegaconf import DictConfig, OmegaConf
 from explore_rl.planners import PLANNERS, make_planner
 from explore_rl.sim.config import ConfigError
 
-from ..evaluation.protocol import TrialSpec, explorer_config, horizon_for, run_protocol, write_json_atomic
+from ..evaluation.protocol import (
+    TrialSpec,
+    explorer_config,
+    horizon_for,
+    policy_options,
+    run_protocol,
+    write_json_atomic,
+)
 from ..evaluation.report import build_report
 from . import CONF_DIR, run_job
 
@@ -42,7 +49,7 @@ def trial_specs(cfg: DictConfig) -> list[TrialSpec]:
         unknown = set(options) - {"sample"}
         if unknown:
             raise ConfigError(f"planner_options for a policy: only 'sample' (got {sorted(unknown)})")
-        options = {"checkpoint": str(Path(cfg.checkpoint).resolve()), "sample": bool(options.get("sample", False))}
+        options = policy_options(cfg.checkpoint, options.get("sample", False))
         try:
             policy_planner(options["checkpoint"], sample=options["sample"])
         except (ValueError, RuntimeError, KeyError) as e:

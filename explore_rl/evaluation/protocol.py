@@ -8,6 +8,7 @@ depend only on (method, map size, seed), never on the number of workers (timings
 
 from __future__ import annotations
 
+import hashlib
 import json
 import multiprocessing as mp
 import os
@@ -106,6 +107,25 @@ def write_json_atomic(path: Path, data) -> None:
     os.replace(tmp, path)
 
 
+def policy_options(checkpoint: str | os.PathLike, sample: bool = False) -> dict:
+    """planner_options of a policy trial: the file, whether to sample, and the file's SHA-256 (so a resumed
+    run notices a policy file replaced under the same name and reruns its trials)."""
+    path = Path(checkpoint).resolve()
+    return {"checkpoint": str(path), "sample": bool(sample), "sha256": hashlib.sha256(path.read_bytes()).hexdigest()}
+
+
+def finished(trial_dir: Path, spec: TrialSpec) -> bool:
+    """A saved trial of exactly this spec exists (same method, seed, horizon, options, overrides)."""
+    path = trial_dir / f"{spec.key}.json"
+    if not path.exists():
+        return False
+    try:
+        saved = json.loads(path.read_text()).get("spec")
+    except (OSError, json.JSONDecodeError):
+        return False
+    return saved == json.loads(json.dumps(asdict(spec)))
+
+
 def load_trials(run_dir: Path) -> list[dict]:
     """All finished trials saved under ``run_dir/trials``."""
     return [json.loads(p.read_text()) for p in sorted((Path(run_dir) / "trials").glob("*.json"))]
@@ -113,10 +133,11 @@ def load_trials(run_dir: Path) -> list[dict]:
 
 def run_protocol(specs: list[TrialSpec], run_dir: Path, workers: int | None = None, resume: bool = True,
                  progress: bool = True) -> list[dict]:
-    """Run every trial not already saved (in parallel), saving each as it finishes."""
+    """Run every trial not already saved with the same spec (in parallel), saving each as it finishes; a
+    saved trial whose spec differs (e.g. another policy file under the same name) is run again."""
     trial_dir = Path(run_dir) / "trials"
     trial_dir.mkdir(parents=True, exist_ok=True)
-    todo = [s for s in specs if not (resume and (trial_dir / f"{s.key}.json").exists())]
+    todo = [s for s in specs if not (resume and finished(trial_dir, s))]
     workers = max(1, min(workers or os.cpu_count() or 1, len(todo) or 1))
     bar = tqdm(total=len(specs), initial=len(specs) - len(todo), desc="trials", unit="trial", disable=not progress)
     try:

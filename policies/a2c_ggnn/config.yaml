@@ -1,5 +1,5 @@
 seed: 0
-run_dir: runs/a2c_ggnn
+run_dir: runs/a2c_ggnn_fc_enc
 env:
   explorer:
     world:
@@ -14,6 +14,8 @@ model:
   layers: 3
   edge_weight: inverse
   normalise_features: true
+  aggr: add
+  encode_inputs: true
   value_hidden: 64
 algo:
   name: a2c
@@ -29,7 +31,15 @@ algo:
   value_estimator: gae
   gae_lambda: 0.95
   entropy_coeff: 0.01
+  entropy_coeff_end: null
+  entropy_anneal_frames: 20000
   critic_coeff: 0.5
+  normalise_advantage: false
+  critic: frontier
+  critic_bootstrap: expected
+  update_epochs: 4
+  minibatch_size: 50
+  clip_epsilon: 0.2
   label_planner: em
   epochs: 20
 exploration:
@@ -40,7 +50,7 @@ exploration:
   hold_steps: 500
   p_train: 0.0
 collector:
-  frames_per_batch: 10
+  frames_per_batch: 100
   total_frames: 30000
   workers: 1
 buffer:
@@ -53,8 +63,7 @@ optim:
 logger:
   log_interval: 100
   avg_window: 1000
-  image_interval: 20
-  progress: true
+  progress: false
 checkpoint:
   interval: 2000
   resume: false

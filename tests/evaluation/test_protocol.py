@@ -2,7 +2,7 @@ import os
 
 import pytest
 
-from explore_rl.evaluation.protocol import TrialSpec, run_protocol
+from explore_rl.evaluation.protocol import TrialSpec, policy_options, run_protocol
 from explore_rl.evaluation.report import build_report, merge_runs
 
 
@@ -38,6 +38,25 @@ def test_resume_skips_finished_trials(tmp_path):
     assert len(trials) == 3
     after = {p.name: os.stat(p).st_mtime_ns for p in (tmp_path / "trials").glob("*.json")}
     assert all(after[k] == v for k, v in before.items()) and len(after) == 3
+
+
+def test_resume_reruns_a_trial_saved_with_another_spec(tmp_path):
+    from dataclasses import replace
+
+    spec = _specs(seeds=(0,), horizon=30)[0]
+    run_protocol([spec], tmp_path, workers=1, progress=False)
+    changed = replace(spec, horizon=20)  # same key (method, size, seed), different trial
+    assert changed.key == spec.key
+    trials = run_protocol([changed], tmp_path, workers=1, progress=False)
+    assert trials[0]["spec"]["horizon"] == 20 and max(r["step"] for r in trials[0]["steps"]) <= 20
+
+
+def test_policy_options_fingerprint_the_file(tmp_path):
+    a, b = tmp_path / "a.pt", tmp_path / "b.pt"
+    a.write_bytes(b"one")
+    b.write_bytes(b"two")
+    assert policy_options(a)["sha256"] != policy_options(b)["sha256"]
+    assert policy_options(a) == policy_options(a) and policy_options(a, sample=True)["sample"] is True
 
 
 def test_report_writes_tables_summary_and_non_empty_plots(tmp_path):
