@@ -4,7 +4,7 @@ The paper writes the critic as V(G) = max_f Q(G, f); the reference code used a s
 (SPEC §6.3). Here the critic is a second frontier-scoring GNN, Q(G, f), learnt by expected-SARSA
 regression on the decisions taken, y = r + γ·(1 − terminated)·V(G') with V(G') = Σ_f π(f|G')·Q(G', f)
 (or the paper's max_f Q(G', f)). The actor is improved on *all* valid frontiers of each state (the
-all-action policy gradient: ∇ Σ_f π(f|G)·A(G, f), A = Q − V), not only on the one it happened to sample.
+all-action policy gradient Σ_f ∇π(f|G)·A(G, f), A = Q − V held fixed), not only on the one it sampled.
 
 Why: the training reward is close to a contextual bandit whose best arm is the nearest frontier in
 most states. A sampled-action policy gradient (A2C, PPO) collapses onto the nearest frontier early and

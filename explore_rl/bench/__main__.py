@@ -5,7 +5,7 @@
     python -m explore_rl.bench decisions [--planners nearest_frontier oracle_greedy] [--policies a.pt b.pt]
                                          [--sample] [--seeds 20] [--size 40]
 
-Both pin BLAS/OpenMP to one thread first (set before numpy loads), so figures are per core.
+All pin BLAS/OpenMP to one thread first (set before numpy loads), so figures are per core.
 """
 
 from __future__ import annotations
