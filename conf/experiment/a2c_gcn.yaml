@@ -1,11 +1,14 @@
 # @package _global_
-# A2C + gcn, CPU budget (normalised inputs; 40-decision rollouts as the reference).
+# A2C + GCN, CPU budget, with the per-frontier critic Q(G, f) of a2c_ggnn (see there and algos/frontier_critic.py).
+# 40 m, 50 trials, seeds 0 / 1: 0.616 / 1.73 and 0.581 / 1.32 (landmark error / max loc. uncertainty); the
+# graph-level critic (algo.critic=state algo.update_epochs=1 algo.minibatch_size=0 collector.frames_per_batch=10
+# algo.value_estimator=gae) gave 0.568 / 1.42 and 0.670 / 2.21 (nearest frontier: 0.675 / 2.20).
 defaults:
   - override /algo: a2c
   - override /model: gcn
 model: {hidden: 64, layers: 2, normalise_features: true, edge_weight: inverse}
-collector: {total_frames: 30000, frames_per_batch: 10}
-algo: {gamma: 0.7, value_estimator: gae, gae_lambda: 0.95, entropy_coeff: 0.01, critic_coeff: 0.5}
+collector: {total_frames: 30000, frames_per_batch: 100}
+algo: {gamma: 0.7, critic: frontier, update_epochs: 4, minibatch_size: 50, entropy_coeff: 0.01, critic_coeff: 0.5}
 exploration: {p_init: 0.0, p_end: 0.0}
 optim: {lr: 3.0e-4}
 eval: {interval: 5000}

@@ -87,13 +87,13 @@ def test_frontier_critic_parts_learn_from_a_real_rollout(cfg):
         data = env.rollout(6, actor, break_when_any_done=False)
     for term, params in (("loss_critic", critic.parameters()), ("loss_objective", net.parameters())):
         optim = torch.optim.Adam(params, lr=3e-3)
-        first = float(loss(data)[term])
+        first = loss(data)[term].item()
         for _ in range(150):
             optim.zero_grad()
             loss(data)[term].backward()
             optim.step()
         # the critic fits its TD targets; then the actor raises its expected Q under that critic
-        assert float(loss(data)[term]) < first - 0.2 * abs(first)
+        assert loss(data)[term].item() < first - 0.2 * abs(first)
     assert {n for n, _ in loss.named_parameters()} >= {f"actor_net.{n}" for n, _ in net.named_parameters()}
 
 
