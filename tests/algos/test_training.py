@@ -4,6 +4,7 @@ from pathlib import Path
 
 import pytest
 import torch
+from omegaconf import OmegaConf
 
 from explore_rl.algos.dqn import make_dqn_parts, train_dqn
 from explore_rl.algos.policy import load_policy, policy_planner
@@ -87,6 +88,19 @@ def test_training_cli_smoke(experiment, extra, tmp_path):
         assert "eval/map" in ea.Tags()["images"] and "eval/landmark_error" in ea.Tags()["scalars"]
         assert "train/avg_reward" in ea.Tags()["scalars"]
 
+
+@pytest.mark.slow
+@pytest.mark.timeout(600)
+def test_a_paper_config_trains_at_the_reference_width(tmp_path):
+    """The *_paper experiments are days long on a CPU; a few decisions prove they run at width 1000."""
+    r = subprocess.run([sys.executable, "-m", "explore_rl.train", "experiment=dqn_gcn_paper", f"run_dir={tmp_path}",
+                        "collector.total_frames=72", "algo.init_random_frames=64", "eval.interval=0",
+                        "logger.progress=false"], cwd=ROOT, capture_output=True, text=True, timeout=550)
+    assert r.returncode == 0, r.stderr[-3000:]
+    net, meta = load_policy(tmp_path / "policy.pt")
+    assert meta["decisions"] == 72 and meta["updates"] > 0  # updates start once the buffer holds a batch (64)
+    assert OmegaConf.load(tmp_path / "config.yaml").model.hidden == 1000
+    assert sum(p.numel() for p in net.parameters()) > 1_000_000
 
 @pytest.mark.slow
 @pytest.mark.timeout(900)
