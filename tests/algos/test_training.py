@@ -92,7 +92,7 @@ def test_training_cli_smoke(experiment, extra, tmp_path):
 @pytest.mark.slow
 @pytest.mark.timeout(600)
 def test_a_paper_config_trains_at_the_reference_width(tmp_path):
-    """The *_paper experiments are days long on a CPU; a few decisions prove they run at width 1000."""
+    """The *_paper experiments take weeks on this CPU; a few decisions prove they run at width 1000."""
     r = subprocess.run([sys.executable, "-m", "explore_rl.train", "experiment=dqn_gcn_paper", f"run_dir={tmp_path}",
                         "collector.total_frames=72", "algo.init_random_frames=64", "eval.interval=0",
                         "logger.progress=false"], cwd=ROOT, capture_output=True, text=True, timeout=550)
@@ -101,6 +101,7 @@ def test_a_paper_config_trains_at_the_reference_width(tmp_path):
     assert meta["decisions"] == 72 and meta["updates"] > 0  # updates start once the buffer holds a batch (64)
     assert OmegaConf.load(tmp_path / "config.yaml").model.hidden == 1000
     assert sum(p.numel() for p in net.parameters()) > 1_000_000
+
 
 @pytest.mark.slow
 @pytest.mark.timeout(900)
