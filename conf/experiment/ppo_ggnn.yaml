@@ -1,5 +1,7 @@
 # @package _global_
-# PPO + GG-NN, CPU budget: the a2c_ggnn parts (actor, critic, GAE) learnt from 4 times per decision.
+# PPO + GG-NN, CPU budget: the reference-style actor, graph-level critic V(G) and GAE, each 200-decision batch used
+# for 4 passes of 50. Two runs collapsed onto the nearest frontier like the graph-level A2C (entropy 0.24-0.3 nats,
+# nearest-frontier average reward at 6k and 13k decisions, then stopped); the per-frontier critic (a2c_ggnn) learned.
 defaults:
   - override /algo: ppo
   - override /model: ggnn
