@@ -1,7 +1,8 @@
 # @package _global_
 # PPO + GG-NN, CPU budget: the reference-style actor, graph-level critic V(G) and GAE, each 200-decision batch used
-# for 4 passes of 50. Two runs collapsed onto the nearest frontier like the graph-level A2C (entropy 0.24-0.3 nats,
-# nearest-frontier average reward at 6k and 13k decisions, then stopped); the per-frontier critic (a2c_ggnn) learned.
+# for 4 passes of 50. It collapses onto the nearest frontier like the graph-level A2C: seed 0, 30 000 decisions
+# (821 s), entropy 0.15 nats at the end, 40 m / 50 trials 0.708 / 2.31 (nearest frontier 0.675 / 2.20), the nearest
+# frontier in 91 % of its decisions; the per-frontier critic (a2c_ggnn) is what learned.
 defaults:
   - override /algo: ppo
   - override /model: ggnn
