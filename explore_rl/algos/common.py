@@ -144,9 +144,9 @@ def set_rng_state(s: dict) -> None:
     np.random.set_state(s["numpy"])
 
 
-def evaluate_policy(score, cfg: DictConfig, keep_first: bool = False):
-    """Greedy episodes of a scorer on the fixed ``eval.seeds`` (nearest to the test protocol); the mean
-    final metrics, and with ``keep_first`` also the first episode's ``Explorer`` (for a map image)."""
+def evaluate_policy(score, cfg: DictConfig):
+    """Greedy episodes of a scorer on the fixed ``eval.seeds`` (nearest to the test protocol): the mean
+    final metrics and the first episode's final ``Explorer`` (for a map image)."""
     from explore_rl.planners import PolicyPlanner
     from explore_rl.sim.config import ExplorerConfig
     from explore_rl.sim.explorer import Explorer
@@ -166,7 +166,19 @@ def evaluate_policy(score, cfg: DictConfig, keep_first: bool = False):
         first = first or ex
     means = {f"eval/{k}": float(np.mean([f[k] for f in finals]))
              for k in ("landmark_error", "max_localisation_uncertainty", "explored", "distance", "step", "success")}
-    return (means, first) if keep_first else means
+    return means, first
+
+
+def log_evaluation(net, cfg: DictConfig, logger, step: int, on_eval=None) -> None:
+    """Evaluate ``net`` greedily (``evaluate_policy``), log the means as scalars at ``step`` and hand the
+    first episode's ``Explorer`` to ``on_eval(explorer, logger, step)``."""
+    from .policy import graph_scorer
+
+    means, ex = evaluate_policy(graph_scorer(net), cfg)
+    for k, v in means.items():
+        logger.log_scalar(k, v, step=step)
+    if ex is not None and on_eval is not None:
+        on_eval(ex, logger, step)
 
 
 def make_collector(cfg: DictConfig, factory, policy, frames_done: int):
@@ -203,10 +215,4 @@ class PeriodicTasks:
             self.last_ckpt = frames
         if self.cfg.eval.interval and frames - self.last_eval >= self.cfg.eval.interval:
             self.last_eval = frames
-            from .policy import graph_scorer
-
-            means, ex = evaluate_policy(graph_scorer(self.net), self.cfg, keep_first=True)
-            for k, v in means.items():
-                self.monitor.logger.log_scalar(k, v, step=frames)
-            if ex is not None and self.on_eval is not None:
-                self.on_eval(ex, self.monitor.logger, frames)
+            log_evaluation(self.net, self.cfg, self.monitor.logger, frames, self.on_eval)

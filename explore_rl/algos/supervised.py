@@ -17,8 +17,8 @@ from explore_rl.planners import make_planner
 from explore_rl.sim.config import ExplorerConfig
 from explore_rl.sim.explorer import Explorer
 
-from .common import TrainingMonitor, evaluate_policy, model_config, seed_everything
-from .policy import graph_scorer, save_policy
+from .common import TrainingMonitor, log_evaluation, model_config, seed_everything
+from .policy import save_policy
 
 
 def collect_labels(cfg: DictConfig, decisions: int, behaviour_random: float = 0.2) -> TensorDict:
@@ -86,11 +86,7 @@ def train_supervised(cfg: DictConfig, run_dir: Path, on_eval=None) -> Path:
         monitor.bar.set_postfix(loss=f"{np.mean(losses):.4f}", acc=f"{correct / n:.3f}")
     monitor.close()
     if cfg.eval.interval:
-        means, ex = evaluate_policy(graph_scorer(net), cfg, keep_first=True)
-        for k, v in means.items():
-            monitor.logger.log_scalar(k, v, step=cfg.algo.epochs)
-        if on_eval is not None:
-            on_eval(ex, monitor.logger, cfg.algo.epochs)
+        log_evaluation(net, cfg, monitor.logger, cfg.algo.epochs, on_eval)
     return save_policy(run_dir / "policy.pt", net, model_config(cfg),
                        {"algo": "supervised", "decisions": n, "epochs": cfg.algo.epochs,
                         "label_planner": cfg.algo.label_planner})

@@ -35,7 +35,8 @@ def main(argv: list[str] | None = None) -> None:
         sys.exit(2)
     horizon = horizon_for(args.map_size)
     specs = [TrialSpec(m, args.map_size, s, horizon) for m in BASELINES for s in range(args.trials)]
-    specs += [TrialSpec(p.parent.name, args.map_size, s, horizon, policy_options(p), {}, "policy")
+    options = {p: policy_options(p) for p in policies}  # hashes each policy file once
+    specs += [TrialSpec(p.parent.name, args.map_size, s, horizon, options[p], {}, "policy")
               for p in policies for s in range(args.trials)]
     print(f"{len(BASELINES)} baselines + {len(policies)} policies × {args.trials} seeds on {args.map_size:g} m maps")
     trials = run_protocol(specs, args.out, args.workers, resume=True)
